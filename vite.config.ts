@@ -1,0 +1,29 @@
+// Build and unit-test configuration. Two pages share one build: the studio
+// (index.html) and the 2D interpolation lab (lab.html).
+import { defineConfig } from 'vitest/config';
+import { resolve } from 'node:path';
+
+export default defineConfig({
+  base: './',
+  build: {
+    target: 'es2022',
+    rollupOptions: {
+      input: {
+        studio: resolve(import.meta.dirname, 'index.html'),
+        lab: resolve(import.meta.dirname, 'lab.html'),
+      },
+    },
+  },
+  preview: { port: 4173, strictPort: true },
+  test: {
+    include: ['tests/**/*.test.ts'],
+    environment: 'node',
+    testTimeout: 20000,
+    coverage: {
+      provider: 'v8',
+      include: ['src/math/**', 'src/anim/**', 'src/scene/**'],
+      reporter: ['text-summary', 'json-summary'],
+      thresholds: { 'src/math/**': { lines: 95 } },
+    },
+  },
+});
