@@ -1,0 +1,135 @@
+// The studio's key bindings (design.md 3.4) as one table, and the pure matcher
+// that turns a keyboard event into an action. The table also feeds the help
+// overlay, so the bindings and their documentation cannot drift apart.
+// Invariants: a binding with `ctrl` fires only with Ctrl (or Cmd) held and one
+// without never does, so Ctrl+S saves and never flies; AltGr (Ctrl+Alt) counts
+// as no Ctrl, so layouts that type `[` with AltGr still step frames. Fly keys
+// are matched by `event.code` (physical position, so WASD works on AZERTY);
+// the other keys by `event.key` (the character, whatever the layout).
+// Cost: a linear scan of ~30 entries per key event.
+
+/** Everything a key or a toolbar button can ask the studio to do. */
+export type Action =
+  | 'prev-frame' | 'next-frame' | 'prev-key' | 'next-key' | 'first-frame' | 'last-frame'
+  | 'key' | 'unkey' | 'play' | 'pin-timeline' | 'grid'
+  | 'translate' | 'rotate' | 'scale' | 'parent-space'
+  | 'next-camera' | 'prev-camera' | 'orbit' | 'fly'
+  | 'open' | 'save' | 'undo' | 'redo' | 'help';
+
+/** One row of the table: the keys (event.key values) that trigger an action. */
+export interface Binding {
+  readonly action: Action;
+  readonly keys: readonly string[];
+  /** Ctrl/Cmd must be held (true) or must not be (false/undefined). */
+  readonly ctrl?: boolean;
+  /** For Ctrl bindings: Shift must be held (true) or not (false). Others ignore Shift. */
+  readonly shift?: boolean;
+  /** Whether auto-repeat (a held key) fires again. */
+  readonly repeat?: boolean;
+  /** What the help overlay shows as the key and the description. */
+  readonly label: string;
+  readonly help: string;
+}
+
+/** The bindings of design.md 3.4, in the order the help overlay lists them. */
+export const BINDINGS: readonly Binding[] = [
+  { action: 'prev-frame', keys: ['['], repeat: true, label: '[', help: 'previous frame (wraps)' },
+  { action: 'next-frame', keys: [']'], repeat: true, label: ']', help: 'next frame (wraps)' },
+  { action: 'prev-key', keys: ['{'], repeat: true, label: '{', help: "previous keyframe of the selected object" },
+  { action: 'next-key', keys: ['}'], repeat: true, label: '}', help: "next keyframe of the selected object" },
+  { action: 'first-frame', keys: ['Home'], label: 'Home', help: 'first frame' },
+  { action: 'last-frame', keys: ['End'], label: 'End', help: 'last frame' },
+  { action: 'key', keys: ['n'], label: 'n', help: 'key the current pose at this frame (replaces)' },
+  { action: 'unkey', keys: ['m'], label: 'm', help: 'remove the key at this frame (the last key stays)' },
+  { action: 'play', keys: ['\\'], label: '\\', help: 'play / pause' },
+  { action: 'pin-timeline', keys: ["'"], label: "'", help: 'timeline: reveal on hover / always shown' },
+  { action: 'grid', keys: ['g'], label: 'g', help: 'toggle the grid' },
+  { action: 'translate', keys: ['t'], label: 't', help: 'manipulator: translate' },
+  { action: 'rotate', keys: ['r'], label: 'r', help: 'manipulator: rotate' },
+  { action: 'scale', keys: ['y'], label: 'y', help: 'manipulator: scale' },
+  { action: 'parent-space', keys: ['p'], label: 'p', help: 'manipulate in parent space / world space' },
+  { action: 'next-camera', keys: ['=', '+'], label: '=', help: 'next scene camera' },
+  { action: 'prev-camera', keys: ['-', '_'], label: '-', help: 'previous scene camera' },
+  { action: 'orbit', keys: ['o'], label: 'o', help: 'camera: orbit mode' },
+  { action: 'fly', keys: ['f'], label: 'f', help: 'camera: fly mode' },
+  { action: 'open', keys: ['F3'], label: 'F3', help: 'open a scene file' },
+  { action: 'open', keys: ['o'], ctrl: true, shift: false, label: 'Ctrl+O', help: 'open a scene file' },
+  { action: 'save', keys: ['F4'], label: 'F4', help: 'save the scene file' },
+  { action: 'save', keys: ['s'], ctrl: true, shift: false, label: 'Ctrl+S', help: 'save the scene file' },
+  { action: 'undo', keys: ['z'], ctrl: true, shift: false, repeat: true, label: 'Ctrl+Z', help: 'undo' },
+  { action: 'redo', keys: ['z'], ctrl: true, shift: true, repeat: true, label: 'Ctrl+Shift+Z', help: 'redo' },
+  { action: 'redo', keys: ['y'], ctrl: true, shift: false, repeat: true, label: 'Ctrl+Y', help: 'redo' },
+  { action: 'help', keys: ['?'], label: '?', help: 'show / hide this help' },
+];
+
+/** The parts of a KeyboardEvent the matcher reads (so it runs in Node tests). */
+export interface KeyLike {
+  readonly key: string;
+  readonly code: string;
+  readonly ctrlKey: boolean;
+  readonly metaKey: boolean;
+  readonly altKey: boolean;
+  readonly shiftKey: boolean;
+  readonly repeat: boolean;
+}
+
+/** Ctrl as the bindings mean it: Ctrl or Cmd, but not AltGr (reported as Ctrl+Alt). */
+export function hasCtrl(e: KeyLike): boolean {
+  return (e.ctrlKey && !e.altKey) || e.metaKey;
+}
+
+function sameKey(bindingKey: string, eventKey: string): boolean {
+  if (bindingKey.length === 1) return bindingKey === eventKey.toLowerCase() || bindingKey === eventKey;
+  return bindingKey === eventKey;
+}
+
+/** The binding an event triggers, or null. */
+export function matchBinding(e: KeyLike, table: readonly Binding[] = BINDINGS): Binding | null {
+  const ctrl = hasCtrl(e);
+  if (e.altKey && !e.ctrlKey) return null; // Alt+key belongs to the browser / OS
+  for (const b of table) {
+    if (Boolean(b.ctrl) !== ctrl) continue;
+    if (ctrl && Boolean(b.shift) !== e.shiftKey) continue;
+    if (e.repeat && !b.repeat) continue;
+    if (b.keys.some((k) => sameKey(k, e.key))) return b;
+  }
+  return null;
+}
+
+/** Index into a {@link FlyInput}'s `move` or `turn` vector, with a sign. */
+interface FlyEffect {
+  readonly vector: 'move' | 'turn';
+  readonly axis: 0 | 1 | 2;
+  readonly sign: 1 | -1;
+}
+
+/**
+ * Held keys that fly the camera, by physical key: `move` is (right, up, back)
+ * in camera space like the original (W is -z), `turn` is (pitch, yaw, roll).
+ */
+export const FLY_KEYS: Readonly<Record<string, FlyEffect>> = {
+  KeyW: { vector: 'move', axis: 2, sign: -1 },
+  KeyS: { vector: 'move', axis: 2, sign: 1 },
+  KeyA: { vector: 'move', axis: 0, sign: -1 },
+  KeyD: { vector: 'move', axis: 0, sign: 1 },
+  Space: { vector: 'move', axis: 1, sign: 1 },
+  ShiftLeft: { vector: 'move', axis: 1, sign: -1 },
+  ShiftRight: { vector: 'move', axis: 1, sign: -1 },
+  KeyQ: { vector: 'turn', axis: 2, sign: 1 },
+  KeyE: { vector: 'turn', axis: 2, sign: -1 },
+  ArrowUp: { vector: 'turn', axis: 0, sign: 1 },
+  ArrowDown: { vector: 'turn', axis: 0, sign: -1 },
+  ArrowLeft: { vector: 'turn', axis: 1, sign: 1 },
+  ArrowRight: { vector: 'turn', axis: 1, sign: -1 },
+};
+
+/** Rows the help overlay adds for held keys and the mouse (not in the action table). */
+export const HELD_HELP: readonly (readonly [string, string])[] = [
+  ['w a s d', 'fly forward / left / back / right'],
+  ['Space / Shift', 'fly up / down'],
+  ['q / e', 'roll'],
+  ['arrows', 'turn (pitch / yaw)'],
+  ['drag', 'orbit the camera (or drag a manipulator handle)'],
+  ['wheel', 'zoom'],
+  ['right-click, Ctrl+click', 'pick the object under the pointer'],
+];
