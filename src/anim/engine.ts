@@ -1,0 +1,322 @@
+// The animation engine: the frame range and current frame, wrapping steps,
+// playback, unkeyed poses, and the update step that recomputes only what
+// changed (local then world matrices) and tells listeners which nodes changed
+// (the original framework's transformation event).
+// Invariants: local(i)/world(i) are stable views into two flat buffers;
+// nodes are processed parents-first in a precomputed order (no recursion);
+// matrices are affine. update() and the evaluate* methods allocate nothing.
+// Cost: update O(changed nodes); evaluateAll O(n); evaluateWorld O(depth).
+import type { Mode } from './mode';
+import type { Timeline } from './timeline';
+import { copyMatrix, graphOrder, multiplyAffine, sameMatrix } from './graph';
+
+/** One animated node: its name, parent index (-1 for a root), timeline and mode override. */
+export interface EngineNode {
+  name: string;
+  parent: number;
+  timeline: Timeline;
+  /** Null follows the engine's scene-wide mode. */
+  mode: Mode | null;
+}
+
+/** Frame range (integers, start < end), playback rate and scene-wide mode. */
+export interface EngineOptions {
+  start: number;
+  end: number;
+  fps: number;
+  mode: Mode;
+}
+
+/** Called after update() with the indices whose world matrix changed (parents first). */
+export type ChangeListener = (changed: readonly number[]) => void;
+
+const scratch = new Float64Array(16);
+
+/** Evaluates a scene graph of timelines frame by frame. */
+export class Engine {
+  /** Number of nodes. */
+  readonly size: number;
+  /** Playback rate in frames per second (used by tick). */
+  fps: number;
+  /** Whether tick() advances the frame. */
+  playing = false;
+  private startFrame: number;
+  private endFrame: number;
+  private current: number;
+  private sceneMode: Mode;
+  private readonly nodes: EngineNode[];
+  private readonly parents: Int32Array;
+  private readonly order: Int32Array;
+  private readonly children: number[][];
+  private readonly localBuf: Float64Array;
+  private readonly worldBuf: Float64Array;
+  private readonly poseBuf: Float64Array;
+  private readonly localViews: Float64Array[];
+  private readonly worldViews: Float64Array[];
+  private readonly posed: Uint8Array;
+  private readonly dirty: Uint8Array;
+  private readonly localChanged: Uint8Array;
+  private readonly worldChanged: Uint8Array;
+  private readonly versions: Float64Array;
+  private readonly changed: number[] = [];
+  private listeners: ChangeListener[] = [];
+  private posedCount = 0;
+  private frameDirty = false;
+  private allDirty = true;
+
+  /** Throws RangeError for a bad parent index, a parent cycle or a bad range. */
+  constructor(nodes: readonly EngineNode[], options: EngineOptions) {
+    const n = nodes.length;
+    this.size = n;
+    this.nodes = nodes.map((node) => ({ ...node }));
+    this.parents = Int32Array.from(nodes, (node) => node.parent);
+    ({ order: this.order, children: this.children } = graphOrder(nodes.map((node) => node.parent)));
+    checkRange(options.start, options.end);
+    this.startFrame = options.start;
+    this.endFrame = options.end;
+    this.current = options.start;
+    this.fps = options.fps;
+    this.sceneMode = options.mode;
+    this.localBuf = new Float64Array(16 * n);
+    this.worldBuf = new Float64Array(16 * n);
+    this.poseBuf = new Float64Array(16 * n);
+    this.localViews = nodes.map((_, i) => this.localBuf.subarray(16 * i, 16 * i + 16));
+    this.worldViews = nodes.map((_, i) => this.worldBuf.subarray(16 * i, 16 * i + 16));
+    this.posed = new Uint8Array(n);
+    this.dirty = new Uint8Array(n);
+    this.localChanged = new Uint8Array(n);
+    this.worldChanged = new Uint8Array(n);
+    this.versions = Float64Array.from(nodes, (node) => node.timeline.version);
+  }
+
+  /** First frame of the range. */
+  get start(): number {
+    return this.startFrame;
+  }
+
+  /** Last frame of the range (inclusive). */
+  get end(): number {
+    return this.endFrame;
+  }
+
+  /** The current (real-valued) frame. */
+  get frame(): number {
+    return this.current;
+  }
+
+  /** The scene-wide mode. */
+  get mode(): Mode {
+    return this.sceneMode;
+  }
+
+  /** Sets the frame range (integers, start < end); the current frame is kept. */
+  setRange(start: number, end: number): void {
+    checkRange(start, end);
+    this.startFrame = start;
+    this.endFrame = end;
+  }
+
+  /** Moves to any finite frame (not clamped); clears unkeyed poses when the frame changes. */
+  setFrame(frame: number): void {
+    if (!Number.isFinite(frame)) throw new RangeError(`frame must be finite, got ${frame}`);
+    if (frame === this.current) return;
+    this.current = frame;
+    this.frameDirty = true;
+    if (this.posedCount > 0) this.clearPoses();
+  }
+
+  /** Steps n frames forward, wrapping past the end to the start (the `]` key). */
+  advance(n = 1): void {
+    this.setFrame(this.wrap(this.current + n));
+  }
+
+  /** Steps n frames back, wrapping before the start to the end (the `[` key). */
+  rewind(n = 1): void {
+    this.setFrame(this.wrap(this.current - n));
+  }
+
+  /** While playing, advances by `seconds × fps` frames, wrapping like advance(). */
+  tick(seconds: number): void {
+    if (this.playing && seconds > 0) this.setFrame(this.wrap(this.current + seconds * this.fps));
+  }
+
+  /** Maps a frame into [start, end + 1): one period of end - start + 1 frames. */
+  wrap(frame: number): number {
+    const count = this.endFrame - this.startFrame + 1;
+    const offset = frame - this.startFrame;
+    return this.startFrame + (offset - count * Math.floor(offset / count));
+  }
+
+  /** Sets the scene-wide mode; nodes without their own mode re-evaluate. */
+  setMode(mode: Mode): void {
+    if (mode === this.sceneMode) return;
+    this.sceneMode = mode;
+    for (let i = 0; i < this.size; i++) if (this.nodes[i].mode === null) this.dirty[i] = 1;
+  }
+
+  /** Sets one node's mode override (null follows the scene). */
+  setNodeMode(i: number, mode: Mode | null): void {
+    this.nodes[i].mode = mode;
+    this.dirty[i] = 1;
+  }
+
+  /** The mode node i is evaluated in. */
+  modeOf(i: number): Mode {
+    return this.nodes[i].mode ?? this.sceneMode;
+  }
+
+  /** Holds node i at an unkeyed local matrix until the frame changes or its keys change. */
+  setPose(i: number, m: ArrayLike<number>): void {
+    this.poseBuf.set(m, 16 * i);
+    if (!this.posed[i]) this.posedCount++;
+    this.posed[i] = 1;
+    this.dirty[i] = 1;
+  }
+
+  /** Whether node i currently holds an unkeyed pose. */
+  isPosed(i: number): boolean {
+    return this.posed[i] === 1;
+  }
+
+  /** Marks node i for re-evaluation (its timeline changed); drops its pose. */
+  invalidate(i: number): void {
+    this.dropPose(i);
+    this.dirty[i] = 1;
+  }
+
+  /** Subscribes to changes; returns the unsubscribe function. */
+  onChange(listener: ChangeListener): () => void {
+    this.listeners = [...this.listeners, listener];
+    return () => {
+      this.listeners = this.listeners.filter((l) => l !== listener);
+    };
+  }
+
+  /**
+   * Recomputes what changed since the last update: all animated nodes after a
+   * frame change, plus posed, re-moded or edited nodes, then the world matrices
+   * of those and their descendants. Returns (and reports to listeners) the
+   * indices whose matrices changed, parents first. The array is reused by the
+   * next update; copy it to keep it.
+   */
+  update(): number[] {
+    const changed = this.changed;
+    changed.length = 0;
+    for (let i = 0; i < this.size; i++) this.localChanged[i] = this.updateLocal(i) ? 1 : 0;
+    for (let k = 0; k < this.size; k++) {
+      const i = this.order[k];
+      const p = this.parents[i];
+      if (this.localChanged[i] || (p >= 0 && this.worldChanged[p])) {
+        if (p < 0) copyMatrix(this.worldBuf, 16 * i, this.localBuf, 16 * i);
+        else multiplyAffine(this.worldBuf, 16 * i, this.worldBuf, 16 * p, this.localBuf, 16 * i);
+        this.worldChanged[i] = 1;
+        changed.push(i);
+      } else this.worldChanged[i] = 0;
+    }
+    this.frameDirty = false;
+    this.allDirty = false;
+    if (changed.length > 0) {
+      const listeners = this.listeners;
+      for (let k = 0; k < listeners.length; k++) listeners[k](changed);
+    }
+    return changed;
+  }
+
+  /** Node i's local matrix after the last update (a live view; do not write). */
+  local(i: number): Float64Array {
+    return this.localViews[i];
+  }
+
+  /** Node i's world matrix after the last update (a live view; do not write). */
+  world(i: number): Float64Array {
+    return this.worldViews[i];
+  }
+
+  /** Node i's parent index, or -1. */
+  parentOf(i: number): number {
+    return this.parents[i];
+  }
+
+  /** Node i's children, in index order. */
+  childrenOf(i: number): readonly number[] {
+    return this.children[i];
+  }
+
+  /** Node i's name. */
+  nameOf(i: number): string {
+    return this.nodes[i].name;
+  }
+
+  /** Node i's timeline. */
+  timelineOf(i: number): Timeline {
+    return this.nodes[i].timeline;
+  }
+
+  /** Index of the node with this name, or -1. */
+  indexOf(name: string): number {
+    return this.nodes.findIndex((node) => node.name === name);
+  }
+
+  /**
+   * Evaluates every node at `frame` from its timeline (ignoring poses and the
+   * engine's state) into flat buffers of 16 numbers per node; `mode` overrides
+   * every node's mode. outWorld may be omitted.
+   */
+  evaluateAll(frame: number, outLocal: Float64Array, outWorld?: Float64Array, mode?: Mode): void {
+    for (let i = 0; i < this.size; i++) {
+      this.nodes[i].timeline.evaluate(scratch, frame, mode ?? this.modeOf(i));
+      copyMatrix(outLocal, 16 * i, scratch, 0);
+    }
+    if (!outWorld) return;
+    for (let k = 0; k < this.size; k++) {
+      const i = this.order[k];
+      const p = this.parents[i];
+      if (p < 0) copyMatrix(outWorld, 16 * i, outLocal, 16 * i);
+      else multiplyAffine(outWorld, 16 * i, outWorld, 16 * p, outLocal, 16 * i);
+    }
+  }
+
+  /** Writes node i's world matrix at `frame` (timelines only, no poses) into out; O(depth). */
+  evaluateWorld(out: Float64Array, i: number, frame: number, mode?: Mode): Float64Array {
+    this.nodes[i].timeline.evaluate(out, frame, mode ?? this.modeOf(i));
+    for (let p = this.parents[i]; p >= 0; p = this.parents[p]) {
+      this.nodes[p].timeline.evaluate(scratch, frame, mode ?? this.modeOf(p));
+      multiplyAffine(out, 0, scratch, 0, out, 0);
+    }
+    return out;
+  }
+
+  private updateLocal(i: number): boolean {
+    const node = this.nodes[i];
+    const timeline = node.timeline;
+    if (timeline.version !== this.versions[i]) {
+      this.versions[i] = timeline.version;
+      this.dropPose(i);
+      this.dirty[i] = 1;
+    }
+    if (!(this.allDirty || this.dirty[i] || (this.frameDirty && timeline.size > 1))) return false;
+    this.dirty[i] = 0;
+    if (this.posed[i]) copyMatrix(scratch, 0, this.poseBuf, 16 * i);
+    else timeline.evaluate(scratch, this.current, node.mode ?? this.sceneMode);
+    if (!this.allDirty && sameMatrix(this.localBuf, 16 * i, scratch, 0)) return false;
+    copyMatrix(this.localBuf, 16 * i, scratch, 0);
+    return true;
+  }
+
+  private dropPose(i: number): void {
+    if (!this.posed[i]) return;
+    this.posed[i] = 0;
+    this.posedCount--;
+    this.dirty[i] = 1;
+  }
+
+  private clearPoses(): void {
+    for (let i = 0; i < this.size && this.posedCount > 0; i++) this.dropPose(i);
+  }
+}
+
+function checkRange(start: number, end: number): void {
+  if (!Number.isInteger(start) || !Number.isInteger(end) || !(start < end)) {
+    throw new RangeError(`the frame range needs integers start < end, got ${start}..${end}`);
+  }
+}
