@@ -4,8 +4,9 @@
 // Invariants: a binding with `ctrl` fires only with Ctrl (or Cmd) held and one
 // without never does, so Ctrl+S saves and never flies; AltGr (Ctrl+Alt) counts
 // as no Ctrl, so layouts that type `[` with AltGr still step frames. Fly keys
-// are matched by `event.code` (physical position, so WASD works on AZERTY);
-// the other keys by `event.key` (the character, whatever the layout).
+// are matched by `event.code` (physical position, so WASD works on AZERTY),
+// the other keys by `event.key` (the character, whatever the layout); the fly
+// keys themselves live in fly.ts.
 // Cost: a linear scan of ~30 entries per key event.
 
 /** Everything a key or a toolbar button can ask the studio to do. */
@@ -95,33 +96,6 @@ export function matchBinding(e: KeyLike, table: readonly Binding[] = BINDINGS): 
   }
   return null;
 }
-
-/** Index into a {@link FlyInput}'s `move` or `turn` vector, with a sign. */
-interface FlyEffect {
-  readonly vector: 'move' | 'turn';
-  readonly axis: 0 | 1 | 2;
-  readonly sign: 1 | -1;
-}
-
-/**
- * Held keys that fly the camera, by physical key: `move` is (right, up, back)
- * in camera space like the original (W is -z), `turn` is (pitch, yaw, roll).
- */
-export const FLY_KEYS: Readonly<Record<string, FlyEffect>> = {
-  KeyW: { vector: 'move', axis: 2, sign: -1 },
-  KeyS: { vector: 'move', axis: 2, sign: 1 },
-  KeyA: { vector: 'move', axis: 0, sign: -1 },
-  KeyD: { vector: 'move', axis: 0, sign: 1 },
-  Space: { vector: 'move', axis: 1, sign: 1 },
-  ShiftLeft: { vector: 'move', axis: 1, sign: -1 },
-  ShiftRight: { vector: 'move', axis: 1, sign: -1 },
-  KeyQ: { vector: 'turn', axis: 2, sign: 1 },
-  KeyE: { vector: 'turn', axis: 2, sign: -1 },
-  ArrowUp: { vector: 'turn', axis: 0, sign: 1 },
-  ArrowDown: { vector: 'turn', axis: 0, sign: -1 },
-  ArrowLeft: { vector: 'turn', axis: 1, sign: 1 },
-  ArrowRight: { vector: 'turn', axis: 1, sign: -1 },
-};
 
 /** Rows the help overlay adds for held keys and the mouse (not in the action table). */
 export const HELD_HELP: readonly (readonly [string, string])[] = [

@@ -1,51 +1,54 @@
 import { describe, expect, it } from 'vitest';
-import { createFlyInput, FlyKeys, SHIFT_DELAY_MS } from '../../src/ui/fly';
+import { FlyKeys, SHIFT_DELAY_MS } from '../../src/ui/fly';
+
+function held(keys: FlyKeys, now: number): string[] {
+  const out: string[] = [];
+  keys.apply(now, (code, down) => {
+    if (down) out.push(code);
+  });
+  return out;
+}
 
 describe('FlyKeys', () => {
-  it('samples held keys into move and turn vectors', () => {
+  it('reports held fly keys and ignores others', () => {
     const keys = new FlyKeys();
-    const out = createFlyInput();
     expect(keys.down('KeyW', 0)).toBe(true);
-    expect(keys.down('KeyD', 0)).toBe(true);
     expect(keys.down('ArrowLeft', 0)).toBe(true);
     expect(keys.down('KeyN', 0)).toBe(false);
-    expect(keys.sample(out, 10)).toBe(true);
-    expect([...out.move]).toEqual([1, 0, -1]);
-    expect([...out.turn]).toEqual([0, 1, 0]);
+    expect(held(keys, 10)).toEqual(['KeyW', 'ArrowLeft']);
+    expect(keys.active()).toBe(true);
     keys.up('KeyW');
-    keys.up('KeyD');
     keys.up('ArrowLeft');
-    expect(keys.sample(out, 20)).toBe(false);
-    expect([...out.move]).toEqual([0, 0, 0]);
+    expect(held(keys, 20)).toEqual([]);
+    expect(keys.active()).toBe(false);
   });
 
-  it('opposite keys cancel', () => {
+  it('counts a key held twice (auto-repeat) once', () => {
     const keys = new FlyKeys();
-    const out = createFlyInput();
-    keys.down('KeyQ', 0);
-    keys.down('KeyE', 0);
-    keys.sample(out, 1);
-    expect(out.turn[2]).toBe(0);
+    keys.down('KeyA', 0);
+    keys.down('KeyA', 30);
+    keys.up('KeyA');
+    expect(keys.active()).toBe(false);
   });
 
   it('Shift flies down only after the delay and not in a chord', () => {
     const keys = new FlyKeys();
-    const out = createFlyInput();
     keys.down('ShiftLeft', 0);
-    expect(keys.sample(out, SHIFT_DELAY_MS - 1)).toBe(false);
-    expect(keys.sample(out, SHIFT_DELAY_MS)).toBe(true);
-    expect(out.move[1]).toBe(-1);
+    expect(keys.effective('ShiftLeft', SHIFT_DELAY_MS - 1)).toBe(false);
+    expect(keys.effective('ShiftLeft', SHIFT_DELAY_MS)).toBe(true);
     keys.chord();
-    expect(keys.sample(out, SHIFT_DELAY_MS + 100)).toBe(false);
+    expect(held(keys, SHIFT_DELAY_MS + 100)).toEqual([]);
     keys.up('ShiftLeft');
     keys.down('ShiftLeft', 1000);
-    expect(keys.sample(out, 1000 + SHIFT_DELAY_MS)).toBe(true);
+    expect(held(keys, 1000 + SHIFT_DELAY_MS)).toEqual(['ShiftLeft']);
   });
 
-  it('clear() forgets everything', () => {
+  it('clear() releases everything', () => {
     const keys = new FlyKeys();
     keys.down('KeyA', 0);
+    keys.down('ShiftRight', 0);
     keys.clear();
     expect(keys.active()).toBe(false);
+    expect(held(keys, 1000)).toEqual([]);
   });
 });
