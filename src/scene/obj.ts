@@ -32,7 +32,7 @@ class ObjReader {
 
   statement(words: string[]): void {
     const kind = words[0];
-    if (kind === 'v') this.vector(words, this.positions, 'v', 3, 4, 7);
+    if (kind === 'v') this.vector(words, this.positions, 'v', 3, 3, 7);
     else if (kind === 'vn') this.vector(words, this.normals, 'vn', 3, 3, 3);
     else if (kind === 'f') this.face(words);
   }
@@ -88,7 +88,8 @@ class ObjReader {
     const i = Number(text);
     const resolved = i < 0 ? count + i : i - 1;
     if (i === 0 || resolved < 0 || resolved >= count) {
-      this.error(`${what} index ${i} is out of range (${count} ${what === 'vertex' ? 'vertices' : 'normals'} so far)`);
+      const noun = what === 'vertex' ? (count === 1 ? 'vertex' : 'vertices') : count === 1 ? 'normal' : 'normals';
+      this.error(`${what} index ${i} is out of range (${count} ${noun} so far)`);
       return null;
     }
     return resolved;

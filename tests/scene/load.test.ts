@@ -1,0 +1,78 @@
+// Loading: defaults for optional parts, the implicit keyframe, the engine
+// bridge and mesh resolution.
+import { describe, expect, it } from 'vitest';
+import { createEngine, parseScene, resolveMesh, type Scene } from '../../src/scene';
+import { I, base, tr } from './fixtures';
+
+function load(doc: unknown, file = 'scene.json'): Scene {
+  const r = parseScene(JSON.stringify(doc), file);
+  if (!r.ok) throw new Error(JSON.stringify(r.errors));
+  return r.scene;
+}
+
+describe('parseScene', () => {
+  it('fills defaults for every optional part', () => {
+    const s = load({ format: 'inbetween-scene', version: 1, objects: [{ name: 'A', parent: null, mesh: 'Cube', matrix: tr(1, 2, 3) }] }, 'dir/my walk.json');
+    expect(s.name).toBe('my walk');
+    expect(s.timeline).toEqual({ fps: 24, start: 0, end: 100, interpolation: 'polar-slerp' });
+    expect(s.background).toEqual([0.1, 0.1, 0.12]);
+    expect([s.meshes, s.materials, s.cameras, s.lights]).toEqual([[], [], [], []]);
+    expect(s.objects[0].material).toBeNull();
+    expect(s.objects[0].interpolation).toBeNull();
+  });
+
+  it('gives an object without keyframes one key at timeline.start holding its matrix', () => {
+    const d = base();
+    d.timeline.start = -5;
+    const s = load(d);
+    expect(s.objects[1].timeline.frames()).toEqual([-5]);
+    expect(Array.from(s.objects[1].timeline.matrixAt(-5) as Float64Array)).toEqual(tr(0, 1, 0));
+    const empty = base();
+    empty.objects[1].keyframes = [];
+    expect(load(empty).objects[1].timeline.frames()).toEqual([0]);
+  });
+
+  it('sorts keyframes given out of order', () => {
+    const d = base();
+    d.objects[0].keyframes = [{ frame: 30, matrix: I }, { frame: -2, matrix: tr(1, 1, 1) }, { frame: 7, matrix: I }];
+    expect(load(d).objects[0].timeline.frames()).toEqual([-2, 7, 30]);
+  });
+
+  it('lets parents come after their children in the file', () => {
+    const d = base();
+    d.objects.reverse();
+    const s = load(d);
+    const e = createEngine(s);
+    e.update();
+    expect(e.parentOf(0)).toBe(1);
+    expect(Array.from(e.world(0).slice(12, 15))).toEqual([0, 1, 0]);
+  });
+
+  it('builds the engine in scene order with modes and range', () => {
+    const s = load(base());
+    const e = createEngine(s);
+    expect([e.size, e.start, e.end, e.fps, e.mode]).toEqual([3, 0, 48, 24, 'polar-slerp']);
+    expect([e.parentOf(0), e.parentOf(1), e.parentOf(2)]).toEqual([-1, 0, 1]);
+    expect(e.modeOf(1)).toBe('catmull-rom');
+    expect(e.timelineOf(0)).toBe(s.objects[0].timeline);
+  });
+
+  it('resolves meshes: declared first, then built-ins', () => {
+    const d = base();
+    d.meshes.push({ name: 'Cube', primitive: 'torus' });
+    const s = load(d);
+    expect(resolveMesh(s, 'Cube')).toEqual({ kind: 'primitive', primitive: 'torus' });
+    expect(resolveMesh(s, 'Sphere')).toEqual({ kind: 'primitive', primitive: 'sphere' });
+    expect(resolveMesh(s, 'Ball')).toEqual({ kind: 'primitive', primitive: 'sphere' });
+    const tri = resolveMesh(s, 'Tri');
+    expect(tri?.kind === 'obj' && Array.from(tri.data.indices)).toEqual([0, 1, 2]);
+    expect(resolveMesh(s, 'Nope')).toBeNull();
+  });
+
+  it('returns nothing but errors for a bad file', () => {
+    const d = base();
+    d.objects[0].mesh = 'Nope';
+    const r = parseScene(JSON.stringify(d), 'x.json');
+    expect(Object.keys(r)).toEqual(['ok', 'errors']);
+  });
+});
