@@ -53,13 +53,23 @@ export function removeKey(s: Session, i: number): Edit | null {
   };
 }
 
-/** Holds object i at local matrix `m` (unkeyed) at the current frame. */
-export function poseObject(s: Session, i: number, m: ArrayLike<number>, label = 'pose'): Edit {
+/** Where a pose edit started: the local matrix and whether it was an unkeyed pose. */
+export interface PoseStart {
+  readonly matrix: ArrayLike<number>;
+  readonly posed: boolean;
+}
+
+/**
+ * Holds object i at local matrix `m` (unkeyed) at the current frame. `from`
+ * is the state before the edit when the object was already moved live (a
+ * manipulator drag); by default it is the object's state now.
+ */
+export function poseObject(s: Session, i: number, m: ArrayLike<number>, label = 'pose', from?: PoseStart): Edit {
   const { engine } = s;
   const frame = engine.frame;
   const after = Float64Array.from(m);
-  const before = Float64Array.from(engine.local(i));
-  const wasPosed = engine.isPosed(i);
+  const before = Float64Array.from(from?.matrix ?? engine.local(i));
+  const wasPosed = from?.posed ?? engine.isPosed(i);
   engine.setPose(i, after);
   return {
     label: `${label} ${engine.nameOf(i)}`,

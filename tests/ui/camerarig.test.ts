@@ -13,7 +13,7 @@ describe('CameraRig', () => {
     const rig = new CameraRig();
     rig.setCameras([cam('A', 0), cam('B', 5)]);
     const m = new Float64Array(16);
-    expect([...rig.cameraMatrix(m)]).toEqual([...cam('A', 0).matrix]);
+    expect(Array.from(rig.cameraMatrix(m))).toEqual(Array.from(cam("A", 0).matrix));
     rig.cycle(1);
     expect(rig.cameraName).toBe('B');
     rig.cycle(1);
