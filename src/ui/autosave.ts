@@ -1,12 +1,12 @@
 // Autosave of the studio session to localStorage: the scene's canonical text,
 // the current frame and the selected object's name, written shortly after each
 // change, so a reload or a crash loses nothing.
-// Invariants: a snapshot is written whole (one setItem of one JSON string) so it
-// is never half-updated; a stored value that does not parse as a snapshot reads
-// as "no autosave"; storage failures (quota, private mode) are reported once to
-// the caller and never thrown.
-// Cost: the scene text is re-serialised by the caller only when the scene
-// changed; frame-only changes rewrite the stored string (debounced).
+// Invariants: the scene text and the small state record (frame, selection,
+// source) live under two keys; the scene key is rewritten only when the text
+// changed, so playback (frame changes) writes a few bytes, not the scene; a
+// stored value that does not parse reads as "no autosave"; storage failures
+// (quota, private mode) are reported once to the caller and never thrown.
+// Cost: debounced; O(scene size) only when the scene changed.
 
 /** What an autosave holds. */
 export interface Snapshot {
@@ -14,30 +14,41 @@ export interface Snapshot {
   readonly scene: string;
   /** The file name or URL it came from, for messages. */
   readonly source: string;
+  /** The current frame (NaN when the stored state was unreadable). */
   readonly frame: number;
   readonly selection: string | null;
 }
 
-/** The localStorage key. */
+/** The localStorage key of the scene text. */
 export const AUTOSAVE_KEY = 'inbetween.autosave.v1';
+/** The localStorage key of the frame, selection and source. */
+export const AUTOSAVE_STATE_KEY = 'inbetween.autosave.v1.state';
 
 /** The minimal Storage surface used (so tests can pass a Map-backed fake). */
 export type StorageLike = Pick<Storage, 'getItem' | 'setItem' | 'removeItem'>;
 
 /** Reads the autosave, or null when there is none or it is unreadable. */
 export function readAutosave(storage: StorageLike | null): Snapshot | null {
-  let text: string | null = null;
+  const scene = read(storage, AUTOSAVE_KEY);
+  if (!scene) return null;
+  let state: Partial<Snapshot> = {};
   try {
-    text = storage?.getItem(AUTOSAVE_KEY) ?? null;
+    const v = JSON.parse(read(storage, AUTOSAVE_STATE_KEY) ?? '{}') as unknown;
+    if (typeof v === 'object' && v !== null) state = v as Partial<Snapshot>;
   } catch {
-    return null;
+    /* a broken state record loses only the frame and the selection */
   }
-  if (!text) return null;
+  return {
+    scene,
+    source: typeof state.source === 'string' ? state.source : 'autosave',
+    frame: typeof state.frame === 'number' && Number.isFinite(state.frame) ? state.frame : Number.NaN,
+    selection: typeof state.selection === 'string' ? state.selection : null,
+  };
+}
+
+function read(storage: StorageLike | null, key: string): string | null {
   try {
-    const v = JSON.parse(text) as Partial<Snapshot>;
-    if (typeof v.scene !== 'string' || typeof v.frame !== 'number' || !Number.isFinite(v.frame)) return null;
-    const selection = typeof v.selection === 'string' ? v.selection : null;
-    return { scene: v.scene, source: typeof v.source === 'string' ? v.source : 'autosave', frame: v.frame, selection };
+    return storage?.getItem(key) ?? null;
   } catch {
     return null;
   }
@@ -47,6 +58,7 @@ export function readAutosave(storage: StorageLike | null): Snapshot | null {
 export function clearAutosave(storage: StorageLike | null): void {
   try {
     storage?.removeItem(AUTOSAVE_KEY);
+    storage?.removeItem(AUTOSAVE_STATE_KEY);
   } catch {
     /* nothing stored or storage unavailable: nothing to clear */
   }
@@ -56,6 +68,7 @@ export function clearAutosave(storage: StorageLike | null): void {
 export class Autosaver {
   private timer: ReturnType<typeof setTimeout> | null = null;
   private failed = false;
+  private written: string | null = null;
 
   /**
    * @param storage where to write (null disables autosave)
@@ -82,7 +95,11 @@ export class Autosaver {
     const snap = this.snapshot();
     if (!snap || !this.storage) return;
     try {
-      this.storage.setItem(AUTOSAVE_KEY, JSON.stringify(snap));
+      if (snap.scene !== this.written) {
+        this.storage.setItem(AUTOSAVE_KEY, snap.scene);
+        this.written = snap.scene;
+      }
+      this.storage.setItem(AUTOSAVE_STATE_KEY, JSON.stringify({ source: snap.source, frame: snap.frame, selection: snap.selection }));
       this.failed = false;
     } catch (err) {
       if (!this.failed) this.onError(`Autosave failed: ${err instanceof Error ? err.message : String(err)}`);

@@ -1,9 +1,15 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { AUTOSAVE_KEY, Autosaver, clearAutosave, readAutosave, type StorageLike } from '../../src/ui/autosave';
+import { AUTOSAVE_KEY, AUTOSAVE_STATE_KEY, Autosaver, clearAutosave, readAutosave, type StorageLike } from '../../src/ui/autosave';
 
-function memory(): StorageLike & { map: Map<string, string> } {
+function memory(): StorageLike & { map: Map<string, string>; writes: string[] } {
   const map = new Map<string, string>();
-  return { map, getItem: (k) => map.get(k) ?? null, setItem: (k, v) => void map.set(k, v), removeItem: (k) => void map.delete(k) };
+  const writes: string[] = [];
+  return {
+    map, writes,
+    getItem: (k) => map.get(k) ?? null,
+    setItem: (k, v) => { writes.push(k); map.set(k, v); },
+    removeItem: (k) => void map.delete(k),
+  };
 }
 
 describe('autosave', () => {
@@ -24,19 +30,35 @@ describe('autosave', () => {
     expect(readAutosave(store)).toBeNull();
   });
 
-  it('reads junk as no autosave', () => {
+  it('rewrites the scene text only when it changed', () => {
     const store = memory();
-    store.setItem(AUTOSAVE_KEY, 'not json');
+    let scene = 'one';
+    let frame = 0;
+    const saver = new Autosaver(store, () => ({ scene, source: 's', frame, selection: null }), () => {});
+    saver.flush();
+    frame = 1;
+    saver.flush();
+    scene = 'two';
+    saver.flush();
+    expect(store.writes).toEqual([AUTOSAVE_KEY, AUTOSAVE_STATE_KEY, AUTOSAVE_STATE_KEY, AUTOSAVE_KEY, AUTOSAVE_STATE_KEY]);
+  });
+
+  it('reads junk state as no frame and no scene as no autosave', () => {
+    const store = memory();
     expect(readAutosave(store)).toBeNull();
-    store.setItem(AUTOSAVE_KEY, JSON.stringify({ scene: 1, frame: 2 }));
-    expect(readAutosave(store)).toBeNull();
+    store.setItem(AUTOSAVE_KEY, 'scene text');
+    store.setItem(AUTOSAVE_STATE_KEY, 'not json');
+    const snap = readAutosave(store)!;
+    expect(snap.scene).toBe('scene text');
+    expect(snap.frame).toBeNaN();
+    expect(snap.selection).toBeNull();
     expect(readAutosave(null)).toBeNull();
   });
 
   it('reports a failing write once and does not throw', () => {
     const errors: string[] = [];
     const store: StorageLike = { getItem: () => null, removeItem: () => {}, setItem: () => { throw new Error('quota'); } };
-    const saver = new Autosaver(store, () => ({ scene: '', source: '', frame: 0, selection: null }), (m) => errors.push(m));
+    const saver = new Autosaver(store, () => ({ scene: 'x', source: '', frame: 0, selection: null }), (m) => errors.push(m));
     saver.flush();
     saver.flush();
     expect(errors).toEqual(['Autosave failed: quota']);
