@@ -6,7 +6,7 @@
 // scratch, write only `out`, and allocate nothing.
 // Cost: step 16 copies; linear-matrix 16 lerps; polar-slerp 12 lerps, two
 // sines and a compose; catmull-rom 12 Hermite evaluations, three slerps.
-import { composeTransform, slerpDirect } from '../math';
+import { composeTransform, hermite, lerpArray, slerpDirect } from '../math';
 import type { Mode } from './mode';
 import type { Key } from './keys';
 
@@ -36,8 +36,8 @@ function linearMatrix(out: Float64Array, keys: readonly Key[], k: number, t: num
 function polarSlerp(out: Float64Array, keys: readonly Key[], k: number, t: number): void {
   const a = keys[k];
   const b = keys[k + 1];
-  lerpInto(T, a.t, b.t, t, 3);
-  lerpInto(S, a.s, b.s, t, 9);
+  lerpArray(T, a.t, b.t, t);
+  lerpArray(S, a.s, b.s, t);
   slerpPrepared(Q, a.q, b.q, a.omega, a.invSin, t);
   composeTransform(out, T, Q, S);
 }
@@ -47,8 +47,8 @@ function catmullRom(out: Float64Array, keys: readonly Key[], k: number, t: numbe
   const a = keys[k];
   const b = keys[k + 1];
   const h = b.frame - a.frame;
-  hermiteInto(T, a.t, a.dt, b.t, b.dt, h, t, 3);
-  hermiteInto(S, a.s, a.ds, b.s, b.ds, h, t, 9);
+  hermite(T, a.t, a.dt, b.t, b.dt, h, t);
+  hermite(S, a.s, a.ds, b.s, b.ds, h, t);
   slerpPrepared(QA, a.q, b.q, a.omega, a.invSin, t);
   slerpPrepared(QB, a.qOut, b.qIn, a.omegaC, a.invSinC, t);
   slerpDirect(Q, QA, QB, 2 * t * (1 - t));
@@ -62,23 +62,6 @@ export const KERNELS: Readonly<Record<Mode, Kernel>> = {
   'polar-slerp': polarSlerp,
   'catmull-rom': catmullRom,
 };
-
-function lerpInto(out: Float64Array, a: Float64Array, b: Float64Array, t: number, n: number): void {
-  for (let i = 0; i < n; i++) out[i] = a[i] + (b[i] - a[i]) * t;
-}
-
-/** Cubic Hermite with per-frame tangents over a segment of h frames. */
-function hermiteInto(
-  out: Float64Array, p0: Float64Array, m0: Float64Array, p1: Float64Array, m1: Float64Array, h: number, t: number, n: number,
-): void {
-  const t2 = t * t;
-  const t3 = t2 * t;
-  const h00 = 2 * t3 - 3 * t2 + 1;
-  const h10 = (t3 - 2 * t2 + t) * h;
-  const h01 = 3 * t2 - 2 * t3;
-  const h11 = (t3 - t2) * h;
-  for (let i = 0; i < n; i++) out[i] = h00 * p0[i] + h10 * m0[i] + h01 * p1[i] + h11 * m1[i];
-}
 
 /**
  * Slerp between fixed unit quaternions with the angle omega and 1/sin(omega)

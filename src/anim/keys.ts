@@ -3,12 +3,12 @@
 // rotation quaternion sign-aligned with the previous key, symmetric stretch),
 // the slerp angle to the next key, time-aware Catmull-Rom tangents for
 // translation and stretch, and time-aware squad control points.
-// Invariants after prepareKeys: q[k]·q[k-1] >= 0; tangents are per frame;
-// for evenly spaced keys the tangents are the handout's (P[i+1] - P[i-1]) / 2
-// per segment and the squad points are Shoemake's; end keys behave as if the
-// end key were duplicated one interval further out (the handout's f0 = f1).
+// Invariants after prepareKeys: q[k]·q[k-1] >= 0; tangents are per frame,
+// the math core's time-aware ones (catmullRomTangent, squadControlPoints):
+// for evenly spaced keys the handout's (P[i+1] - P[i-1]) / 2 per segment and
+// Shoemake's squad points; end keys use the duplicated-end-key rule (f0 = f1).
 // Cost: O(keys) per preparation, a polar decomposition per key.
-import { decomposeTransform, quatAlign, quatExp, quatInvert, quatLog, quatMultiply } from '../math';
+import { catmullRomTangent, decomposeTransform, quatAlign, squadControlPoints } from '../math';
 
 /** One keyframe with its precomputed interpolation data. */
 export interface Key {
@@ -66,15 +66,22 @@ export function prepareKeys(keys: Key[]): void {
     decomposeTransform(key.t, key.q, key.s, key.matrix);
     if (k > 0) quatAlign(key.q, key.q, keys[k - 1].q);
   }
-  for (let k = 0; k < keys.length; k++) {
+  if (keys.length === 1) {
+    const key = keys[0];
+    key.dt.fill(0);
+    key.ds.fill(0);
+    key.qIn.set(key.q);
+    key.qOut.set(key.q);
+  }
+  for (let k = 0; k < keys.length && keys.length > 1; k++) {
     const prev = keys[k > 0 ? k - 1 : k];
     const next = keys[k + 1 < keys.length ? k + 1 : k];
     const key = keys[k];
     const hPrev = k > 0 ? key.frame - prev.frame : next.frame - key.frame;
     const hNext = k + 1 < keys.length ? next.frame - key.frame : hPrev;
-    tangent(key.dt, prev.t, next.t, hPrev + hNext);
-    tangent(key.ds, prev.s, next.s, hPrev + hNext);
-    squadPoints(key, prev.q, next.q, hPrev, hNext);
+    catmullRomTangent(key.dt, prev.t, key.t, next.t, hPrev, hNext);
+    catmullRomTangent(key.ds, prev.s, key.s, next.s, hPrev, hNext);
+    squadControlPoints(key.qIn, key.qOut, prev.q, key.q, next.q, hPrev, hNext);
   }
   for (let k = 0; k + 1 < keys.length; k++) {
     const a = keys[k];
@@ -84,45 +91,6 @@ export function prepareKeys(keys: Key[]): void {
     a.omegaC = angle(a.qOut, b.qIn);
     a.invSinC = a.omegaC > SMALL_ANGLE ? 1 / Math.sin(a.omegaC) : 0;
   }
-}
-
-/** out = (next - prev) / span: a central difference (a one-sided one at the ends, halved). */
-function tangent(out: Float64Array, prev: Float64Array, next: Float64Array, span: number): void {
-  for (let i = 0; i < out.length; i++) out[i] = span > 0 ? (next[i] - prev[i]) / span : 0;
-}
-
-const inv = new Float64Array(4);
-const rel = new Float64Array(4);
-const logPrev = new Float64Array(4);
-const logNext = new Float64Array(4);
-const step = new Float64Array(4);
-
-/**
- * Squad control points with a time-aware tangent: the log-space angular
- * velocity w = (log(q⁻¹·qNext) - log(q⁻¹·qPrev)) / (hPrev + hNext) is matched
- * by the segments on both sides: qOut = q·exp((hNext·w - Lnext) / 2) and
- * qIn = q·exp((-hPrev·w - Lprev) / 2). For hPrev = hNext both equal
- * Shoemake's q·exp(-(Lnext + Lprev) / 4).
- */
-function squadPoints(key: Key, qPrev: Float64Array, qNext: Float64Array, hPrev: number, hNext: number): void {
-  const span = hPrev + hNext;
-  if (!(span > 0)) {
-    key.qIn.set(key.q);
-    key.qOut.set(key.q);
-    return;
-  }
-  quatInvert(inv, key.q);
-  quatLog(logPrev, quatMultiply(rel, inv, qPrev));
-  quatLog(logNext, quatMultiply(rel, inv, qNext));
-  for (let i = 0; i < 3; i++) {
-    const w = (logNext[i] - logPrev[i]) / span;
-    step[i] = (hNext * w - logNext[i]) / 2;
-    rel[i] = (-hPrev * w - logPrev[i]) / 2;
-  }
-  step[3] = 0;
-  rel[3] = 0;
-  quatMultiply(key.qOut, key.q, quatExp(step, step));
-  quatMultiply(key.qIn, key.q, quatExp(rel, rel));
 }
 
 /** The angle between two unit quaternions as 4-vectors, accurate at 0 and π/2. */
