@@ -12,3 +12,5 @@ export {
   quatFromMat3, mat3FromQuat, quatMultiply, quatInvert, quatLog, quatExp, quatAlign, slerp, slerpDirect, sinc,
 } from './quat';
 export { decomposeTransform, composeTransform } from './transform';
+export { squadControlPoints, squad, SQUAD_MAX_CONTROL_LOG } from './squad';
+export { catmullRomUniform, catmullRomTangent, hermite, lerpArray, CATMULL_ROM_BASIS } from './spline';

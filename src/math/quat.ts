@@ -12,7 +12,7 @@ import type { mat3, quat, ReadonlyMat3, ReadonlyQuat } from 'gl-matrix';
  * method: the branch on the largest of trace, m00, m11, m22 keeps the square
  * root away from zero. The result has w ≥ 0.
  */
-export function quatFromMat3(out: quat, m: ReadonlyMat3): quat {
+export function quatFromMat3<T extends quat>(out: T, m: ReadonlyMat3): T {
   const m00 = m[0], m10 = m[1], m20 = m[2], m01 = m[3], m11 = m[4], m21 = m[5], m02 = m[6], m12 = m[7], m22 = m[8];
   const trace = m00 + m11 + m22;
   let x: number, y: number, z: number, w: number;
@@ -35,7 +35,7 @@ export function quatFromMat3(out: quat, m: ReadonlyMat3): quat {
 }
 
 /** Rotation matrix (column-major) of `q`; a non-unit q is normalised, zero gives I. */
-export function mat3FromQuat(out: mat3, q: ReadonlyQuat): mat3 {
+export function mat3FromQuat<T extends mat3>(out: T, q: ReadonlyQuat): T {
   const x = q[0], y = q[1], z = q[2], w = q[3];
   const n2 = x * x + y * y + z * z + w * w;
   const s = n2 > 0 ? 2 / n2 : 0;
@@ -49,13 +49,15 @@ export function mat3FromQuat(out: mat3, q: ReadonlyQuat): mat3 {
 }
 
 /** Hamilton product a·b (apply b, then a). gl-matrix's is right here. */
-export function quatMultiply(out: quat, a: ReadonlyQuat, b: ReadonlyQuat): quat {
-  return glQuat.multiply(out, a, b);
+export function quatMultiply<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat): T {
+  glQuat.multiply(out, a, b);
+  return out;
 }
 
 /** Inverse conjugate(q)/|q|² (gl-matrix's; zero gives zero). */
-export function quatInvert(out: quat, q: ReadonlyQuat): quat {
-  return glQuat.invert(out, q);
+export function quatInvert<T extends quat>(out: T, q: ReadonlyQuat): T {
+  glQuat.invert(out, q);
+  return out;
 }
 
 /**
@@ -64,21 +66,22 @@ export function quatInvert(out: quat, q: ReadonlyQuat): quat {
  * ln|q| into w, which is not the rotation's log. The log of −1 (axis undefined)
  * is taken about x.
  */
-export function quatLog(out: quat, q: ReadonlyQuat): quat {
+export function quatLog<T extends quat>(out: T, q: ReadonlyQuat): T {
   const x = q[0], y = q[1], z = q[2], w = q[3];
   const r = Math.hypot(x, y, z);
   if (r === 0) {
     out[0] = w < 0 ? Math.PI : 0; out[1] = 0; out[2] = 0; out[3] = 0;
     return out;
   }
-  // atan2 stays accurate for tiny r, so no series is needed here.
-  const k = Math.atan2(r, w) / r;
-  out[0] = x * k; out[1] = y * k; out[2] = z * k; out[3] = 0;
+  // atan2 stays accurate for tiny r, so no series is needed; scaling the unit
+  // axis (not dividing the angle by r) cannot overflow for subnormal r.
+  const angle = Math.atan2(r, w);
+  out[0] = (x / r) * angle; out[1] = (y / r) * angle; out[2] = (z / r) * angle; out[3] = 0;
   return out;
 }
 
 /** Exponential e^w·(sin|v|/|v|·v, cos|v|); for a pure quaternion a unit one. */
-export function quatExp(out: quat, q: ReadonlyQuat): quat {
+export function quatExp<T extends quat>(out: T, q: ReadonlyQuat): T {
   const x = q[0], y = q[1], z = q[2], w = q[3];
   const r = Math.hypot(x, y, z);
   const e = Math.exp(w);
@@ -88,7 +91,7 @@ export function quatExp(out: quat, q: ReadonlyQuat): quat {
 }
 
 /** `q` or `−q`, whichever lies in `ref`'s hemisphere (dot ≥ 0). */
-export function quatAlign(out: quat, q: ReadonlyQuat, ref: ReadonlyQuat): quat {
+export function quatAlign<T extends quat>(out: T, q: ReadonlyQuat, ref: ReadonlyQuat): T {
   const x = q[0], y = q[1], z = q[2], w = q[3];
   const f = x * ref[0] + y * ref[1] + z * ref[2] + w * ref[3] < 0 ? -1 : 1;
   out[0] = f * x; out[1] = f * y; out[2] = f * z; out[3] = f * w;
@@ -102,7 +105,7 @@ export function quatAlign(out: quat, q: ReadonlyQuat, ref: ReadonlyQuat): quat {
  * evaluated as ratios of sin(x)/x with a series near 0, and Ω comes from
  * 2·atan2(|a−b|, |a+b|), which is accurate for small and large angles alike.
  */
-export function slerp(out: quat, a: ReadonlyQuat, b: ReadonlyQuat, t: number): quat {
+export function slerp<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, t: number): T {
   return slerpUnit(out, a, b, t, true);
 }
 
@@ -110,11 +113,11 @@ export function slerp(out: quat, a: ReadonlyQuat, b: ReadonlyQuat, t: number): q
  * Slerp without the shortest-path flip (squad's inner interpolation, whose
  * inputs the caller has sign-aligned). Antipodal inputs have no defined path.
  */
-export function slerpDirect(out: quat, a: ReadonlyQuat, b: ReadonlyQuat, t: number): quat {
+export function slerpDirect<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, t: number): T {
   return slerpUnit(out, a, b, t, false);
 }
 
-function slerpUnit(out: quat, a: ReadonlyQuat, b: ReadonlyQuat, t: number, shortest: boolean): quat {
+function slerpUnit<T extends quat>(out: T, a: ReadonlyQuat, b: ReadonlyQuat, t: number, shortest: boolean): T {
   const na = 1 / Math.hypot(a[0], a[1], a[2], a[3]);
   let nb = 1 / Math.hypot(b[0], b[1], b[2], b[3]);
   const ax = a[0] * na, ay = a[1] * na, az = a[2] * na, aw = a[3] * na;

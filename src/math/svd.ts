@@ -1,9 +1,9 @@
 // Rotation-only singular value decomposition of a 3x3 matrix by one-sided
 // (Hestenes) Jacobi, the robust fallback of the polar decomposition for
 // singular and numerically rank-deficient matrices.
-// Invariants: m = U·diag(σ)·Vᵀ up to rounding with σ descending, V a proper
-// rotation, U orthonormal and chosen so that R = U·Vᵀ has det +1 (when det m < 0
-// the sign lands on σ3, the least-stretched axis). Columns with σ ≈ 0 get an
+// Invariants: m = U·diag(σ)·Vᵀ up to rounding with |σ| descending, U and V
+// proper rotations, so R = U·Vᵀ has det +1 (when det m < 0 the sign lands on
+// σ3, the least-stretched axis). Columns with σ ≈ 0 get an
 // arbitrary orthonormal completion, which cannot change U·diag(σ)·Vᵀ.
 // Cost: ≤ ~8 sweeps of 3 column rotations, no allocation.
 import type { mat3, ReadonlyMat3 } from 'gl-matrix';
@@ -33,12 +33,9 @@ export function polarRotationBySvd(outR: mat3, m: ReadonlyMat3): number {
     sweeps++;
   }
   buildU();
-  // R = U·Vᵀ; fix the handedness on the least-stretched column (index 2).
+  // U and V are both proper rotations by construction (u2 = u0 × u1; V gets
+  // only rotations and sign-compensated swaps), so R = U·Vᵀ has det +1.
   writeProduct(outR);
-  if (det3(outR) < 0) {
-    for (let k = 0; k < 3; k++) U[6 + k] = -U[6 + k];
-    writeProduct(outR);
-  }
   return sweeps;
 }
 
@@ -86,7 +83,7 @@ function buildU(): void {
   const s1 = columnNorm(U, 1);
   if (s1 <= 4 * Number.EPSILON * s0) perpendicular(U);
   else for (let k = 3; k < 6; k++) U[k] /= s1;
-  // u2 = u0 × u1 (its sign is settled by the caller's handedness check).
+  // u2 = u0 × u1 makes U proper; if det m < 0 the sign lands on σ3 in Rᵀm.
   U[6] = U[1] * U[5] - U[2] * U[4];
   U[7] = U[2] * U[3] - U[0] * U[5];
   U[8] = U[0] * U[4] - U[1] * U[3];
@@ -138,8 +135,4 @@ function writeProduct(out: mat3): void {
       out[c * 3 + r] = U[r] * V[c] + U[3 + r] * V[3 + c] + U[6 + r] * V[6 + c];
     }
   }
-}
-
-function det3(m: ArrayLike<number>): number {
-  return m[0] * (m[4] * m[8] - m[5] * m[7]) - m[3] * (m[1] * m[8] - m[2] * m[7]) + m[6] * (m[1] * m[5] - m[2] * m[4]);
 }

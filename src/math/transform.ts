@@ -33,7 +33,7 @@ export function decomposeTransform(outT: vec3, outQ: quat, outS: mat3, m: Readon
 }
 
 /** Builds the affine matrix [R(q)·s t; 0 1] into `out` and returns it. */
-export function composeTransform(out: mat4, t: ReadonlyVec3, q: ReadonlyQuat, s: ReadonlyMat3): mat4 {
+export function composeTransform<T extends mat4>(out: T, t: ReadonlyVec3, q: ReadonlyQuat, s: ReadonlyMat3): T {
   mat3FromQuat(R3, q);
   for (let c = 0; c < 3; c++) {
     const s0 = s[c * 3], s1 = s[c * 3 + 1], s2 = s[c * 3 + 2];

@@ -112,6 +112,9 @@ describe('quatLog / quatExp', () => {
     // Non-pure input: e^w scales the unit result.
     const g = quatExp(quatf(), [0, 0, Math.PI / 2, Math.log(2)]);
     expect(maxAbsDiff(g, [0, 0, 2, 0])).toBeLessThanOrEqual(1e-15);
+    // Near −1 with a subnormal vector part: π·axis, no overflow.
+    const nearMinusOne = quatLog(quatf(), [1e-320, 0, 0, -1]);
+    expect(nearMinusOne[0]).toBe(Math.PI);
     // Log of a non-unit quaternion is the log of its rotation.
     expect(maxAbsDiff(quatLog(quatf(), [0, 3, 0, 3]), [0, Math.PI / 4, 0, 0])).toBeLessThanOrEqual(1e-15);
   });
