@@ -35,6 +35,8 @@ export class CameraRig {
   private readonly orbit = new OrbitController();
   private readonly flyer = new FlyController();
   private readonly pose = new Float64Array(16);
+  /** `matrices` bound to this rig, for callers that take a function (no closure per frame). */
+  readonly matricesFn = (view: Float64Array, proj: Float64Array, aspect: number): void => this.matrices(view, proj, aspect);
 
   /** Replaces the scene cameras (an empty list gets the default camera) and views the first. */
   setCameras(cameras: readonly NamedCamera[]): void {
