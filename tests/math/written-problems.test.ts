@@ -24,7 +24,7 @@ const RY90 = mat3f([0, 0, -1, 0, 1, 0, 1, 0, 0]); // z → x
 const RZ90 = mat3f([0, 1, 0, -1, 0, 0, 0, 0, 1]); // x → y
 
 function power(m: ArrayLike<number>, n: number, start: ArrayLike<number> = [1, 0, 0, 0, 1, 0, 0, 0, 1]) {
-  let p = Float64Array.from(start);
+  let p: Float64Array = Float64Array.from(start);
   for (let i = 0; i < n; i++) p = mul3(m, p);
   return p;
 }
