@@ -130,9 +130,15 @@ function drawOutline(ctx: CanvasRenderingContext2D, m: Mat2, pattern: readonly n
   ctx.font = font;
   ctx.textAlign = 'center';
   ctx.textBaseline = 'middle';
-  const lx = sx(m, 1.18, 1.18), ly = sy(m, 1.18, 1.18);
+  const pad = 14 * dpr;
+  const lx = clamp(sx(m, 1.18, 1.18), pad, ctx.canvas.width - pad);
+  const ly = clamp(sy(m, 1.18, 1.18), pad, ctx.canvas.height - pad);
   ctx.fillText(label, lx, ly);
   ctx.globalAlpha = 1;
+}
+
+function clamp(v: number, lo: number, hi: number): number {
+  return Math.min(Math.max(v, lo), hi);
 }
 
 function drawSquare(ctx: CanvasRenderingContext2D, m: Mat2): void {

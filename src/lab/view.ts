@@ -188,8 +188,8 @@ export function buildLab(root: HTMLElement): LabView {
   const f0 = factorOut('m0', g0);
   const f1 = factorOut('m1', g1);
   const controls = el('aside', 'controls');
-  const presetRow = el('label', 'kv preset');
-  presetRow.append(key('preset'), preset);
+  const presetRow = el('label', 'preset');
+  presetRow.append(el('span', 'caption', 'Preset poses'), preset);
   controls.append(presetRow, hint, m0.row, m1.row);
   controls.append(el('p', 'note', 'row-major "a b c d" = [a b; c d]; columns are where x and y go'), error, time.row);
   controls.append(el('h3', '', 'M0 = R·S'), g0, el('h3', '', 'M1 = R·S'), g1, legend());

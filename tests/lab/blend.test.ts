@@ -1,7 +1,7 @@
 // The lab's two blends (Written Problem 1), with hand-worked values.
 import { describe, expect, it } from 'vitest';
 import {
-  blendLinear, blendPolar, createPolar, decompose2, det2, multiply2, rotation2, shortestTurn,
+  blendLinear, blendPolar, createPolar, decompose2, det2, multiply2, shortestTurn,
 } from '../../src/lab/blend';
 import { parseMatrix } from '../../src/lab/pose';
 
@@ -25,9 +25,8 @@ function polarOf(text: string) {
 }
 
 describe('small 2x2 helpers', () => {
-  it('det2, rotation2 and multiply2', () => {
+  it('det2 and multiply2', () => {
     expect(det2(m('1 2 3 4'))).toBe(-2);
-    close(rows(rotation2(new Float64Array(4), Math.PI / 2)), [0, -1, 1, 0]);
     close(rows(multiply2(new Float64Array(4), m('1 2 3 4'), m('0 1 1 0'))), [2, 1, 4, 3]);
   });
   it('multiply2 allows out to alias an input', () => {
@@ -84,6 +83,13 @@ describe('decompose2', () => {
     const q = polarOf('-0.8 0 0 1.2');
     expect(Math.abs(q.angle)).toBeLessThan(EPS);
     close(rows(q.s), [-0.8, 0, 0, 1.2]);
+  });
+  it('allows the input to be out.m', () => {
+    const p = createPolar();
+    p.m.set(m('0 -2 2 0'));
+    decompose2(p, p.m);
+    expect(p.angle).toBeCloseTo(Math.PI / 2, 12);
+    close(rows(p.s), [2, 0, 0, 2]);
   });
   it('gives no NaN for the zero matrix', () => {
     const p = polarOf('0 0 0 0');
