@@ -1,11 +1,13 @@
 // Affine 4x4 transforms <-> translation, rotation (unit quaternion) and
 // symmetric stretch: M = [R·S t; 0 1] (column-major), R·S the polar
 // decomposition of M's upper 3x3 block.
-// Not gl-matrix's mat4.getRotation / mat4.decompose: they divide each column
-// by its length and read a quaternion off the result, which is only a rotation
-// when the 3x3 block is a rotation times an axis-aligned scale. Under shear or
-// a stretch along a turned axis that matrix is not orthogonal and the rotation
-// they return is wrong (bench/polar.bench.ts measures by how much).
+// Not gl-matrix's mat4.getRotation / mat4.decompose: they mean to divide each
+// column by its length and read a quaternion off the result, which is only a
+// rotation when the 3x3 block is a rotation times an axis-aligned scale; under
+// shear or a stretch along turned axes that matrix is not orthogonal and the
+// rotation is wrong. In gl-matrix 3.4.4 they even divide the entries of each
+// column by the three different column lengths, so any non-uniform scale
+// already breaks them (bench/polar.bench.ts measures both effects).
 // Invariants: compose(decompose(M)) = M to ~1e-15 relative for affine M (the
 // bottom row is assumed to be 0 0 0 1 and is not read). Cost: one polar
 // decomposition; no allocation.
