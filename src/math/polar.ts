@@ -42,8 +42,10 @@ const DQ = new Float64Array(4);
 /**
  * Polar decomposition with scaled Newton iteration: writes the proper rotation
  * into `outR` and the symmetric stretch into `outS` so that `outR·outS = m`.
- * Returns the iteration count (Newton steps, or Jacobi sweeps on the SVD
- * fallback for singular input, 0 for the zero matrix). Outputs may alias `m`.
+ * Returns the iteration count: Newton steps (≤ 8 up to condition number 1e8),
+ * plus the Jacobi sweeps of the SVD fallback when that ran (singular or
+ * numerically rank-deficient m); 0 for the zero matrix. Non-finite m gives
+ * R = I and a non-finite S. Outputs may alias `m` (and must differ from each other).
  */
 export function polarDecompose(outR: mat3, outS: mat3, m: ReadonlyMat3): number {
   return decompose(outR, outS, m, true);
@@ -51,8 +53,9 @@ export function polarDecompose(outR: mat3, outS: mat3, m: ReadonlyMat3): number 
 
 /**
  * The original framework's unscaled Newton iteration X ← (X + X⁻ᵀ)/2 with the
- * same stopping rule, reflection handling and singular fallback as
- * `polarDecompose`; kept as the benchmark's peer. Returns the iteration count.
+ * same stopping rule, polishing step, reflection handling and singular
+ * fallback as `polarDecompose`; kept as the benchmark's peer (20-40
+ * iterations at condition numbers 1e4-1e8). Returns the iteration count.
  */
 export function polarDecomposeUnscaled(outR: mat3, outS: mat3, m: ReadonlyMat3): number {
   return decompose(outR, outS, m, false);

@@ -46,7 +46,8 @@ export function catmullRomUniform<T extends Out>(out: T, p0: In, p1: In, p2: In,
  * Time-aware Catmull-Rom tangent (velocity per frame) at key `p`, with the
  * previous key `hPrev` frames before and the next `hNext` frames after:
  * (hNext·d0 + hPrev·d1)/(hPrev + hNext), d0 = (p − pPrev)/hPrev,
- * d1 = (pNext − p)/hNext. See the module header for the end keys.
+ * d1 = (pNext − p)/hNext. End keys (the handout's duplicated key): at the
+ * first key pass pPrev = p, hPrev = hNext; at the last pNext = p, hNext = hPrev.
  */
 export function catmullRomTangent<T extends Out>(out: T, pPrev: In, p: In, pNext: In, hPrev: number, hNext: number): T {
   const inv = 1 / (hPrev + hNext);
