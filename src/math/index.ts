@@ -6,7 +6,9 @@ export { mat3f, mat4f, quatf, vec3f } from './storage';
 export type {
   mat3, mat4, quat, vec3, ReadonlyMat3, ReadonlyMat4, ReadonlyQuat, ReadonlyVec3,
 } from './storage';
-export { polarDecompose, polarDecomposeUnscaled, POLAR_TOLERANCE, POLAR_NEWTON_MAX_CONDITION } from './polar';
+export {
+  polarDecompose, polarDecomposeUnscaled, POLAR_TOLERANCE, POLAR_NEWTON_MAX_CONDITION, POLAR_RESIDUAL_TOLERANCE,
+} from './polar';
 export { symmetricEigen3 } from './eigen';
 export {
   quatFromMat3, mat3FromQuat, quatMultiply, quatInvert, quatLog, quatExp, quatAlign, slerp, slerpDirect, sinc,
