@@ -15,7 +15,8 @@ export type Action =
   | 'key' | 'unkey' | 'play' | 'pin-timeline' | 'grid'
   | 'translate' | 'rotate' | 'scale' | 'parent-space'
   | 'next-camera' | 'prev-camera' | 'orbit' | 'fly'
-  | 'open' | 'save' | 'undo' | 'redo' | 'help';
+  | 'open' | 'save' | 'undo' | 'redo' | 'help'
+  | 'ghosts' | 'motion-path' | 'compare' | 'speed';
 
 /** One row of the table: the keys (event.key values) that trigger an action. */
 export interface Binding {
@@ -60,6 +61,10 @@ export const BINDINGS: readonly Binding[] = [
   { action: 'undo', keys: ['z'], ctrl: true, shift: false, repeat: true, label: 'Ctrl+Z', help: 'undo' },
   { action: 'redo', keys: ['z'], ctrl: true, shift: true, repeat: true, label: 'Ctrl+Shift+Z', help: 'redo' },
   { action: 'redo', keys: ['y'], ctrl: true, shift: false, repeat: true, label: 'Ctrl+Y', help: 'redo' },
+  { action: 'ghosts', keys: ['h'], label: 'h', help: 'ghosts (onion skin) of the selected object' },
+  { action: 'motion-path', keys: ['j'], label: 'j', help: 'motion path of the selected object' },
+  { action: 'compare', keys: ['c'], label: 'c', help: 'compare view: one pane per interpolation mode' },
+  { action: 'speed', keys: ['k'], label: 'k', help: 'speed plot of the selected object' },
   { action: 'help', keys: ['?'], label: '?', help: 'show / hide this help' },
 ];
 
