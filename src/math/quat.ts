@@ -73,10 +73,14 @@ export function quatLog<T extends quat>(out: T, q: ReadonlyQuat): T {
     out[0] = w < 0 ? Math.PI : 0; out[1] = 0; out[2] = 0; out[3] = 0;
     return out;
   }
-  // atan2 stays accurate for tiny r, so no series is needed; scaling the unit
-  // axis (not dividing the angle by r) cannot overflow for subnormal r.
+  // atan2 stays accurate for tiny r, so no series is needed. The angle scales
+  // the unit axis (dividing it by r could overflow); a subnormal vector part is
+  // first scaled up exactly by 2^600 so the axis keeps full precision.
   const angle = Math.atan2(r, w);
-  out[0] = (x / r) * angle; out[1] = (y / r) * angle; out[2] = (z / r) * angle; out[3] = 0;
+  const up = r < 1e-290 ? 2 ** 600 : 1;
+  const n = Math.hypot(x * up, y * up, z * up);
+  const k = angle / n;
+  out[0] = x * up * k; out[1] = y * up * k; out[2] = z * up * k; out[3] = 0;
   return out;
 }
 

@@ -115,6 +115,10 @@ describe('quatLog / quatExp', () => {
     // Near −1 with a subnormal vector part: π·axis, no overflow.
     const nearMinusOne = quatLog(quatf(), [1e-320, 0, 0, -1]);
     expect(nearMinusOne[0]).toBe(Math.PI);
+    // A subnormal vector part keeps a unit axis (found by fast-check).
+    const sub = quatLog(quatf(), [0, 5e-323, -5e-323, -1]);
+    expect(Math.abs(Math.hypot(sub[0], sub[1], sub[2]) - Math.PI)).toBeLessThanOrEqual(1e-15);
+    expect(Math.abs(sub[1] - Math.PI * Math.SQRT1_2)).toBeLessThanOrEqual(1e-15);
     // Log of a non-unit quaternion is the log of its rotation.
     expect(maxAbsDiff(quatLog(quatf(), [0, 3, 0, 3]), [0, Math.PI / 4, 0, 0])).toBeLessThanOrEqual(1e-15);
   });
