@@ -111,6 +111,11 @@ test('play moves t and pauses', async ({ page }) => {
   await play.click();
   await expect(play).toHaveAttribute('aria-pressed', 'false');
   await expect(play).toHaveText('Play');
+  await page.getByTestId('lab-t').focus();
+  await page.keyboard.press(' ');
+  await expect(play).toHaveAttribute('aria-pressed', 'true');
+  await page.keyboard.press(' ');
+  await expect(play).toHaveAttribute('aria-pressed', 'false');
 });
 
 test('links back to the studio', async ({ page }) => {

@@ -2,8 +2,9 @@
 // state (poses M0 and M1, their polar factors, t, playback) and wires the
 // controls to the two drawings and the read-outs.
 // Invariants: an invalid pose text shows its error and leaves the last valid
-// pose in force; drawing happens in one animation frame after a change, never
-// continuously unless playing. Cost: a pose change re-traces the corner trails
+// pose in force; Space plays / pauses unless the focus is in a text field, on
+// a button or in the select (which use Space themselves); drawing happens in
+// one animation frame after a change, never continuously unless playing. Cost: a pose change re-traces the corner trails
 // (O(TRAIL_SAMPLES)); a t change only blends two 2x2 poses and redraws.
 import './lab.css';
 import { blendLinear, blendPolar, createPolar, decompose2, det2, type Polar } from './blend';
@@ -174,6 +175,14 @@ view.t.addEventListener('input', () => {
   timeChanged();
 });
 view.play.addEventListener('click', () => setPlaying(!playing));
+window.addEventListener('keydown', (e) => {
+  const target = e.target as HTMLElement | null;
+  const typing = target?.tagName === 'INPUT' && (target as HTMLInputElement).type === 'text';
+  if (e.key === ' ' && !typing && target?.tagName !== 'BUTTON' && target?.tagName !== 'SELECT') {
+    e.preventDefault();
+    setPlaying(!playing);
+  }
+});
 for (const pane of [view.linear, view.polar]) {
   new ResizeObserver(queueDraw).observe(pane.canvas);
   attachHandles(pane.canvas, [m0, m1], poseDragged, () => linearView.reach);
