@@ -7,10 +7,13 @@
 // precision as the cofactor matrix times sign(det) and scaled to a max element
 // of 1, so it is defined even for singular matrices), rgba (4), shininess (1),
 // selected flag (1), pick id (1, uint32 = index into the source list). Groups
-// are ordered by mesh index, then right-handed before mirrored (det < 0).
+// are ordered by uploaded mesh (level of detail included), then right-handed
+// before mirrored (det < 0). With a view, off-screen items are culled.
 // Cost: O(n) per pack (a counting sort); arrays grow geometrically and are
 // reused, so steady-state packing allocates nothing.
 import type { Mat4Like, Rgb } from './frame';
+import type { MeshCatalog } from './mesh';
+import { growScreenBounds, lodLevel, projectedRadius, sphereVisible, stretchBounds, type ViewCull } from './culling';
 
 /** 32-bit slots per instance. */
 export const INSTANCE_FLOATS = 32;
@@ -40,6 +43,10 @@ export class InstanceBatch {
   count = 0;
   /** Items skipped because their mesh is unknown. */
   skipped = 0;
+  /** Items left out because they are outside the view. */
+  culled = 0;
+  /** NDC rectangle [minX, minY, maxX, maxY] covering the packed items (with a view; empty otherwise). */
+  readonly screen = new Float64Array(4);
   groupCount = 0;
   groupMesh = new Int32Array(0);
   groupMirrored = new Uint8Array(0);
@@ -69,19 +76,23 @@ export class InstanceBatch {
   }
 
   /**
-   * Packs `items` (all, or only the selected ones) against a mesh name -> index
-   * table of `meshCount` meshes. `alpha` < 0 takes opacity from each item's
-   * fourth colour component (ghosts); otherwise every instance gets `alpha`.
-   * Returns the number of instances packed.
+   * Packs `items` (all, or only the selected ones) against the uploaded meshes'
+   * catalog. With a `view`, items outside its frustum are left out (`culled`)
+   * and each item takes the level of detail its on-screen size calls for.
+   * `alpha` < 0 takes opacity from each item's fourth colour component (ghosts);
+   * otherwise every instance gets `alpha`. Returns the number of instances packed.
    */
-  pack(items: readonly Instanceable[], meshIndex: ReadonlyMap<string, number>, meshCount: number, filter: PackFilter = 'all', alpha = 1): number {
-    const keyCount = 2 * meshCount;
+  pack(items: readonly Instanceable[], catalog: MeshCatalog, view: ViewCull | null, filter: PackFilter = 'all', alpha = 1): number {
+    const keyCount = 2 * catalog.meshCount;
     this.reserve(items.length, keyCount);
     const buckets = this.buckets;
     buckets.fill(0, 0, keyCount + 1);
     this.skipped = 0;
+    this.culled = 0;
+    this.screen[0] = this.screen[1] = Infinity;
+    this.screen[2] = this.screen[3] = -Infinity;
     for (let i = 0; i < items.length; i++) {
-      const key = this.keyOf(items[i], meshIndex, filter);
+      const key = this.keyOf(items[i], catalog, view, filter);
       this.keys[i] = key;
       if (key >= 0) buckets[key + 1]++;
     }
@@ -108,14 +119,30 @@ export class InstanceBatch {
     return this.count;
   }
 
-  private keyOf(item: Instanceable, meshIndex: ReadonlyMap<string, number>, filter: PackFilter): number {
+  /** The group key of an item (2 x uploaded mesh index + mirrored), or -1 to leave it out. */
+  private keyOf(item: Instanceable, catalog: MeshCatalog, view: ViewCull | null, filter: PackFilter): number {
     if (filter === 'selected' && !item.selected) return -1;
-    const mesh = meshIndex.get(item.mesh);
-    if (mesh === undefined) {
+    const slot = catalog.index.get(item.mesh);
+    if (slot === undefined) {
       this.skipped++;
       return -1;
     }
-    return 2 * mesh + (determinant3(item.world, item.offset ?? 0) < 0 ? 1 : 0);
+    const w = item.world, o = item.offset ?? 0;
+    let level = 0;
+    if (view) {
+      const b = catalog.bounds, bx = b[4 * slot], by = b[4 * slot + 1], bz = b[4 * slot + 2], r = b[4 * slot + 3];
+      const x = w[o] * bx + w[o + 4] * by + w[o + 8] * bz + w[o + 12];
+      const y = w[o + 1] * bx + w[o + 5] * by + w[o + 9] * bz + w[o + 13];
+      const z = w[o + 2] * bx + w[o + 6] * by + w[o + 10] * bz + w[o + 14];
+      const stretch = stretchBounds(w, o);
+      if (!sphereVisible(view, x, y, z, r * stretch.frobenius)) {
+        this.culled++;
+        return -1;
+      }
+      level = lodLevel(projectedRadius(view, x, y, z, r * stretch.column), catalog.levels[slot]);
+      growScreenBounds(this.screen, view, x, y, z, r * stretch.frobenius);
+    }
+    return 2 * (catalog.first[slot] + level) + (determinant3(w, o) < 0 ? 1 : 0);
   }
 }
 

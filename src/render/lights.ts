@@ -28,9 +28,9 @@ export function createLightUniforms(): LightUniforms {
 
 /** The default rig: camera-space directions toward each light, and colour x intensity. */
 export const DEFAULT_RIG = [
-  { direction: [0.45, 0.65, 0.62], color: [0.85, 0.82, 0.78] },
-  { direction: [-0.8, 0.15, 0.45], color: [0.3, 0.33, 0.38] },
-  { direction: [0.1, 0.55, -0.83], color: [0.35, 0.35, 0.38] },
+  { direction: [0.35, 0.6, 0.72], color: [0.82, 0.8, 0.76] },
+  { direction: [-0.75, 0.2, 0.55], color: [0.34, 0.37, 0.42] },
+  { direction: [0.05, 0.5, -0.86], color: [0.3, 0.3, 0.33] },
 ] as const;
 
 /**

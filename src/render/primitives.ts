@@ -7,6 +7,7 @@
 // outward; every mesh is closed (Plane is two-sided: a +Y and a -Y face), so each
 // edge is shared by exactly two triangles that traverse it in opposite
 // directions. Cost: O(segments x rings) at creation; nothing is cached.
+// builtinMeshes() also builds coarser levels of detail for the curved ones.
 import type { MeshData } from './mesh';
 
 /** Accumulates vertices and triangles; converts to typed arrays once. */
@@ -175,13 +176,18 @@ export function torus(major = 0.375, minor = 0.125, segments = 48, sides = 16): 
 /** The names of the built-in meshes, as scene files spell them. */
 export const BUILTIN_MESHES = ['Cube', 'Sphere', 'Cylinder', 'Plane', 'Torus'] as const;
 
-/** A fresh map of the five built-in meshes at their default resolutions, keyed by scene name. */
+/**
+ * A fresh map of the five built-in meshes, keyed by scene name. Sphere,
+ * Cylinder and Torus carry two coarser levels of detail (each about a quarter
+ * of the triangles) for when they are small on screen.
+ */
 export function builtinMeshes(): Map<string, MeshData> {
+  const withLods = (mesh: MeshData, lods: MeshData[]): MeshData => ({ ...mesh, lods });
   return new Map<string, MeshData>([
     ['Cube', cube()],
-    ['Sphere', sphere()],
-    ['Cylinder', cylinder()],
+    ['Sphere', withLods(sphere(32, 16), [sphere(16, 8), sphere(8, 4)])],
+    ['Cylinder', withLods(cylinder(32), [cylinder(16), cylinder(8)])],
     ['Plane', plane()],
-    ['Torus', torus()],
+    ['Torus', withLods(torus(0.375, 0.125, 48, 16), [torus(0.375, 0.125, 24, 8), torus(0.375, 0.125, 12, 6)])],
   ]);
 }

@@ -2,6 +2,9 @@ import { describe, expect, it } from 'vitest';
 import { mat4 } from 'gl-matrix';
 import { determinant3, InstanceBatch, INSTANCE_FLOATS, normalMatrix, SLOT } from '../../src/render/instances';
 import { createLightUniforms, DEFAULT_RIG, packLights } from '../../src/render/lights';
+import { createCatalog } from '../../src/render/mesh';
+import { cube, sphere } from '../../src/render/primitives';
+import { createViewCull, setViewCull } from '../../src/render/culling';
 
 const f64 = (n: number) => new Float64Array(n);
 const near = (a: ArrayLike<number>, b: ArrayLike<number>, digits = 6) => Array.from(b).forEach((v, i) => expect(a[i], `element ${i}`).toBeCloseTo(v, digits));
@@ -77,9 +80,9 @@ describe('determinant3', () => {
 });
 
 describe('InstanceBatch', () => {
-  const meshes = new Map([['Cube', 0], ['Sphere', 1]]);
+  const meshes = createCatalog(new Map([['Cube', cube()], ['Sphere', sphere(8, 4)]]));
   const red = [1, 0, 0];
-  const item = (mesh: string, world: Float64Array, extra: object = {}) => ({ mesh, world, color: red, shininess: 16, ...extra });
+  const item = (mesh: string, world: ArrayLike<number>, extra: object = {}) => ({ mesh, world, color: red, shininess: 16, ...extra });
 
   it('groups by mesh, then handedness, and keeps item indices as pick ids', () => {
     const items = [
@@ -90,7 +93,7 @@ describe('InstanceBatch', () => {
       item('Sphere', mat4.fromTranslation(f64(16), [2, 0, 0])),
     ];
     const b = new InstanceBatch();
-    expect(b.pack(items, meshes, 2)).toBe(4);
+    expect(b.pack(items, meshes, null)).toBe(4);
     expect(b.skipped).toBe(1);
     expect(b.groupCount).toBe(3);
     expect(Array.from(b.groupMesh.subarray(0, 3))).toEqual([0, 0, 1]);
@@ -112,28 +115,54 @@ describe('InstanceBatch', () => {
     for (let i = 0; i < 3; i++) flat.set(mat4.fromTranslation(f64(16), [i, 10 * i, 0]), 16 * i);
     const items = [0, 1, 2].map((i) => ({ mesh: 'Cube', world: flat, offset: 16 * i, color: red, shininess: 8 }));
     const b = new InstanceBatch();
-    b.pack(items, meshes, 2);
+    b.pack(items, meshes, null);
     expect([0, 1, 2].map((s) => b.data[s * INSTANCE_FLOATS + 13])).toEqual([0, 10, 20]);
   });
 
   it('packs only the selected items with filter "selected", and ghost opacity from rgba', () => {
     const b = new InstanceBatch();
     const items = [item('Cube', mat4.identity(f64(16))), item('Cube', mat4.identity(f64(16)), { selected: true })];
-    expect(b.pack(items, meshes, 2, 'selected')).toBe(1);
+    expect(b.pack(items, meshes, null, 'selected')).toBe(1);
     expect(b.ids[SLOT.id]).toBe(1);
     const ghosts = [{ mesh: 'Sphere', world: mat4.identity(f64(16)), color: [0.2, 0.4, 0.6, 0.25] }];
-    b.pack(ghosts, meshes, 2, 'all', -1);
+    b.pack(ghosts, meshes, null, 'all', -1);
     expect(b.data[SLOT.color + 3]).toBe(0.25);
     expect(b.data[SLOT.shininess]).toBe(32);
+  });
+
+  it('culls items outside the view and picks levels of detail by on-screen size', () => {
+    const lodMeshes = createCatalog(new Map([['Cube', cube()], ['Sphere', { ...sphere(32, 16), lods: [sphere(16, 8), sphere(8, 4)] }]]));
+    // Camera at z = 10 looking -Z, 90° field of view, 200 px tall: a sphere of radius r at depth d spans 100 r / d px.
+    const view = mat4.fromTranslation(f64(16), [0, 0, -10]);
+    const proj = mat4.perspective(f64(16), Math.PI / 2, 1, 0.1, 100);
+    const vp = mat4.multiply(f64(16), proj, view);
+    const cull = setViewCull(createViewCull(), vp, proj[0], proj[5], 200);
+    const at = (x: number, s: number) => {
+      const m = mat4.fromTranslation(f64(16), [x, 0, 0]);
+      return mat4.scale(m, m, [s, s, s]);
+    };
+    const items = [
+      item('Sphere', at(0, 20)), // radius 10 at depth 10 -> 100 px: finest level
+      item('Sphere', at(0, 4)), // 20 px: level 1
+      item('Sphere', at(0, 1)), // 5 px: level 2
+      item('Sphere', at(100, 1)), // far off to the side: culled
+      item('Cube', at(0, 1)),
+    ];
+    const b = new InstanceBatch();
+    expect(b.pack(items, lodMeshes, cull)).toBe(4);
+    expect(b.culled).toBe(1);
+    // Uploaded meshes: Cube 0, Sphere levels 1, 2, 3.
+    expect(Array.from(b.groupMesh.subarray(0, b.groupCount))).toEqual([0, 1, 2, 3]);
+    expect([0, 1, 2, 3].map((s) => b.ids[s * INSTANCE_FLOATS + SLOT.id])).toEqual([4, 0, 1, 2]);
   });
 
   it('reuses its arrays once grown', () => {
     const b = new InstanceBatch();
     const many = Array.from({ length: 100 }, () => item('Cube', mat4.identity(f64(16))));
-    b.pack(many, meshes, 2);
+    b.pack(many, meshes, null);
     const data = b.data;
-    b.pack(many.slice(0, 50), meshes, 2);
-    b.pack(many, meshes, 2);
+    b.pack(many.slice(0, 50), meshes, null);
+    b.pack(many, meshes, null);
     expect(b.data).toBe(data);
     expect(b.count).toBe(100);
     expect(b.groupCount).toBe(1);

@@ -149,6 +149,20 @@ describe('primitives', () => {
     expect([...builtinMeshes().keys()]).toEqual([...BUILTIN_MESHES]);
   });
 
+  it('curved built-ins carry two coarser, closed levels of detail', () => {
+    const meshes = builtinMeshes();
+    for (const name of ['Sphere', 'Cylinder', 'Torus']) {
+      const mesh = meshes.get(name)!;
+      const counts = [mesh, ...mesh.lods!].map((m) => meshStats(m).triangles);
+      expect(counts.length, name).toBe(3);
+      expect(counts[1], name).toBeLessThanOrEqual(counts[0] / 2);
+      expect(counts[2], name).toBeLessThanOrEqual(counts[1] / 2);
+      for (const lod of mesh.lods!) expect(orientedClosed(lod), name).toBe(true);
+    }
+    expect(meshes.get('Sphere')!.lods!.map((m) => meshStats(m).triangles)).toEqual([224, 48]);
+    expect(meshes.get('Cube')!.lods).toBeUndefined();
+  });
+
   it('meshStats rejects inconsistent arrays', () => {
     const good = cube();
     expect(() => meshStats({ ...good, normals: good.normals.subarray(3) })).toThrow(/do not match/);
