@@ -40,14 +40,14 @@ function demoItems(): DrawItem[] {
     { mesh: 'Sphere', world: pose(0, 0.7, -2.6, 0, 1.5, 1.3, 1, 0.7), color: rgb(0.2, 0.7, 0.3), shininess: 64 },
     { mesh: 'Torus', world: pose(-2.8, 0.3, -2.4, 20, 1.6, 1.6, 1.6), color: rgb(0.55, 0.3, 0.8), shininess: 32 },
     { mesh: 'Cylinder', world: pose(2.8, 0.6, -2.4, 0, 0.8, 1.2, 0.8), color: rgb(0.15, 0.6, 0.75), shininess: 16 },
-    { mesh: 'Plane', world: pose(0, 0.01, 2.6, 0, 1.6, 1, 1.6), color: rgb(0.7, 0.7, 0.72), shininess: 8 },
+    { mesh: 'Plane', world: pose(-2.6, 0.01, 2.4, 15, 1.4, 1, 1.4), color: rgb(0.7, 0.7, 0.72), shininess: 8 },
   ];
 }
 
 function demoGhosts(): Ghost[] {
   return [
-    { mesh: 'Cube', world: pose(-1.2, 0.5, 1.6, 10), color: [0.35, 0.55, 1, 0.35] },
-    { mesh: 'Cube', world: pose(1.2, 0.5, 1.6, 50), color: [1, 0.55, 0.2, 0.35] },
+    { mesh: 'Cube', world: pose(-0.9, 0.5, 2.0, 10), color: [0.35, 0.55, 1, 0.35] },
+    { mesh: 'Cube', world: pose(1.0, 0.5, 1.9, 50), color: [1, 0.55, 0.2, 0.35] },
   ];
 }
 
@@ -127,6 +127,7 @@ function draw(): number {
 
 const vp = f64();
 const out = new Float64Array(3);
+const loseContext = renderer.gl.getExtension('WEBGL_lose_context');
 const pixel = new Uint8Array(4);
 
 /** Turns every bench object a little (so packing and upload are real per-frame work). */
@@ -161,11 +162,12 @@ const demo = {
     const p = frame.panes[0];
     return p.manipulator ? hitManipulator(p.manipulator, p.view, p.proj, p.viewport.width, p.viewport.height, x - p.viewport.x, y - p.viewport.y) : -1;
   },
+  /** Loses the context through WEBGL_lose_context (kept: a lost context hands out no extensions). */
   lose(): void {
-    renderer.gl.getExtension('WEBGL_lose_context')?.loseContext();
+    loseContext?.loseContext();
   },
   restore(): void {
-    renderer.gl.getExtension('WEBGL_lose_context')?.restoreContext();
+    loseContext?.restoreContext();
   },
   /** Average ms per frame over `frames` animated frames: CPU submission, and until the pixels are done (readPixels sync). */
   bench(frames: number): { cpuMs: number; frameMs: number; drawCalls: number; instances: number } {
