@@ -39,7 +39,7 @@ function pixelAt(page: Page, x: number, y: number, z: number): Promise<number[]>
 
 const near = (a: number[], b: number[], tol: number) => a.slice(0, 3).every((v, i) => Math.abs(v - b[i]) <= tol);
 
-test('draws the background, a lit red cube and a mirrored cube that keeps its faces', async ({ page }) => {
+test('draws the background, a lit red cube, and mirrored and sheared cubes with correct faces and normals', async ({ page }) => {
   await open(page, '?manip=none');
   const corner = await page.evaluate(() => window.demo.pixel(2, 2));
   expect(near(corner, [28, 31, 38], 1), `corner ${corner}`).toBe(true); // background 0.11, 0.12, 0.15
@@ -52,6 +52,10 @@ test('draws the background, a lit red cube and a mirrored cube that keeps its fa
   const mirrored = await pixelAt(page, 2.4, 1, 0.2);
   expect(plain[0], `plain ${plain}`).toBeGreaterThan(180);
   expect(near(mirrored, plain, 20), `mirrored ${mirrored} vs plain ${plain}`).toBe(true);
+  // The sheared cube (x += 0.8 y) keeps a flat top: with the inverse-transpose normal it shades like the plain top;
+  // transforming the normal by the world matrix would tilt it by 39° and change the shade.
+  const sheared = await pixelAt(page, 0.6, 0.7, 3.9);
+  expect(near(sheared, plain, 8), `sheared ${sheared} vs plain ${plain}`).toBe(true);
 });
 
 test('draws the grid axes, the motion path dots and translucent ghosts', async ({ page }) => {

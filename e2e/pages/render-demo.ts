@@ -1,6 +1,6 @@
 // Render demo page (tests and development only; not part of the production
 // build): draws a fixed scene with every render feature — lit cubes, a mirrored
-// cube, a sheared sphere, the other primitives, the grid, ghosts, a motion path
+// cube, a sheared cube, a sheared sphere, the other primitives, the grid, ghosts, a motion path
 // with dots, the selection outline and a manipulator — or a 1,000-object
 // benchmark scene, and exposes `window.demo` for e2e/render.spec.ts.
 // Query: ?manip=translate|rotate|scale|none, ?hover=0..2, ?panes=1|2,
@@ -41,6 +41,7 @@ function demoItems(): DrawItem[] {
     { mesh: 'Torus', world: pose(-2.8, 0.3, -2.4, 20, 1.6, 1.6, 1.6), color: rgb(0.55, 0.3, 0.8), shininess: 32 },
     { mesh: 'Cylinder', world: pose(2.8, 0.6, -2.4, 0, 0.8, 1.2, 0.8), color: rgb(0.15, 0.6, 0.75), shininess: 16 },
     { mesh: 'Plane', world: pose(-2.6, 0.01, 2.4, 15, 1.4, 1, 1.4), color: rgb(0.7, 0.7, 0.72), shininess: 8 },
+    { mesh: 'Cube', world: pose(0.6, 0.35, 3.9, 30, 0.7, 0.7, 0.7, 0.8), color: gold, shininess: 24 },
   ];
 }
 
