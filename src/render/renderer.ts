@@ -167,7 +167,6 @@ export class Renderer {
     this.resize();
     const height = Math.max(1, Math.round(p.viewport.height * this.pixelRatio()));
     const item = pickPane(this.gl, this.gpu, this.scratch, p, x - p.viewport.x, y - p.viewport.y, height);
-    this.dirty = true;
     return { pane, item };
   }
 
