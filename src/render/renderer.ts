@@ -127,6 +127,7 @@ export class Renderer {
     const s = this.scratch;
     s.drawCalls = s.triangles = s.instances = s.skipped = s.culled = 0;
     const ratio = this.pixelRatio();
+    this.clearUncovered(frame);
     for (let i = 0; i < frame.panes.length; i++) {
       const pane = frame.panes[i];
       if (!this.deviceRect(pane, ratio)) continue;
@@ -176,6 +177,24 @@ export class Renderer {
     this.canvas.removeEventListener('webglcontextrestored', this.restored);
     if (this.gpu) deleteGpu(this.gl, this.gpu);
     this.gpu = null;
+  }
+
+  /**
+   * Clears the whole canvas (to the first pane's background, or black) unless a
+   * single pane covers it, so no stale pixels survive between or around panes.
+   */
+  private clearUncovered(frame: FrameDesc): void {
+    const panes = frame.panes;
+    const c = this.canvas;
+    if (panes.length === 1) {
+      const v = panes[0].viewport;
+      if (v.x <= 0 && v.y <= 0 && v.x + v.width >= c.clientWidth && v.y + v.height >= c.clientHeight) return;
+    }
+    const gl = this.gl;
+    const bg = panes.length > 0 ? panes[0].background : null;
+    gl.disable(gl.SCISSOR_TEST);
+    gl.clearColor(bg ? bg[0] : 0, bg ? bg[1] : 0, bg ? bg[2] : 0, 1);
+    gl.clear(gl.COLOR_BUFFER_BIT);
   }
 
   /** Device pixels per CSS pixel, from the actual drawing-buffer size. */
