@@ -7,7 +7,7 @@
 // matrices are affine. update() and the evaluate* methods allocate nothing.
 // Cost: update O(changed nodes); evaluateAll O(n); evaluateWorld O(depth).
 import type { Mode } from './mode';
-import type { Timeline } from './timeline';
+import type { FrameRef, Timeline } from './timeline';
 import { copyMatrix, graphOrder, multiplyAffine, sameMatrix } from './graph';
 
 /** One animated node: its name, parent index (-1 for a root), timeline and mode override. */
@@ -28,9 +28,13 @@ export interface EngineOptions {
 }
 
 /** Called after update() with the indices whose world matrix changed (parents first). */
-export type ChangeListener = (changed: readonly number[]) => void;
+export type ChangeListener = (changed: Int32Array) => void;
 
 const scratch = new Float64Array(16);
+/** Bound once: each call through an import binding costs a getter call under Node's CommonJS transform. */
+const mulAffine = multiplyAffine;
+const copy = copyMatrix;
+const same = (a: Float64Array, o: number, b: Float64Array) => sameMatrix(a, o, b, 0);
 
 /** Evaluates a scene graph of timelines frame by frame. */
 export class Engine {
@@ -42,9 +46,14 @@ export class Engine {
   playing = false;
   private startFrame: number;
   private endFrame: number;
-  private current: number;
+  /** The current frame, in an object so hot loops read it without boxing (see FrameRef). */
+  private readonly clock: FrameRef = { frame: 0 };
+  /** The frame evaluateAll / evaluateWorld are asked for. */
+  private readonly probe: FrameRef = { frame: 0 };
   private sceneMode: Mode;
   private readonly nodes: EngineNode[];
+  private readonly timelines: Timeline[];
+  private readonly modes: (Mode | null)[];
   private readonly parents: Int32Array;
   private readonly order: Int32Array;
   private readonly children: number[][];
@@ -55,10 +64,12 @@ export class Engine {
   private readonly worldViews: Float64Array[];
   private readonly posed: Uint8Array;
   private readonly dirty: Uint8Array;
-  private readonly localChanged: Uint8Array;
   private readonly worldChanged: Uint8Array;
-  private readonly versions: Float64Array;
-  private readonly changed: number[] = [];
+  private readonly versions: Int32Array;
+  private readonly held: Int32Array;
+  private readonly changedBuf: Int32Array;
+  /** changedBuf.subarray(0, count), made once per count: update() returns them without allocating. */
+  private readonly changedViews: (Int32Array | null)[];
   private listeners: ChangeListener[] = [];
   private posedCount = 0;
   private frameDirty = false;
@@ -69,12 +80,14 @@ export class Engine {
     const n = nodes.length;
     this.size = n;
     this.nodes = nodes.map((node) => ({ ...node }));
+    this.timelines = nodes.map((node) => node.timeline);
+    this.modes = nodes.map((node) => node.mode);
     this.parents = Int32Array.from(nodes, (node) => node.parent);
     ({ order: this.order, children: this.children } = graphOrder(nodes.map((node) => node.parent)));
     checkRange(options.start, options.end);
     this.startFrame = options.start;
     this.endFrame = options.end;
-    this.current = options.start;
+    this.clock.frame = options.start;
     this.fps = options.fps;
     this.sceneMode = options.mode;
     this.localBuf = new Float64Array(16 * n);
@@ -84,9 +97,11 @@ export class Engine {
     this.worldViews = nodes.map((_, i) => this.worldBuf.subarray(16 * i, 16 * i + 16));
     this.posed = new Uint8Array(n);
     this.dirty = new Uint8Array(n);
-    this.localChanged = new Uint8Array(n);
     this.worldChanged = new Uint8Array(n);
-    this.versions = Float64Array.from(nodes, (node) => node.timeline.version);
+    this.versions = Int32Array.from(nodes, (node) => node.timeline.version);
+    this.held = new Int32Array(n).fill(-2);
+    this.changedBuf = new Int32Array(n);
+    this.changedViews = new Array<Int32Array | null>(n + 1).fill(null);
   }
 
   /** First frame of the range. */
@@ -101,7 +116,7 @@ export class Engine {
 
   /** The current (real-valued) frame. */
   get frame(): number {
-    return this.current;
+    return this.clock.frame;
   }
 
   /** The scene-wide mode. */
@@ -119,25 +134,25 @@ export class Engine {
   /** Moves to any finite frame (not clamped); clears unkeyed poses when the frame changes. */
   setFrame(frame: number): void {
     if (!Number.isFinite(frame)) throw new RangeError(`frame must be finite, got ${frame}`);
-    if (frame === this.current) return;
-    this.current = frame;
+    if (frame === this.clock.frame) return;
+    this.clock.frame = frame;
     this.frameDirty = true;
     if (this.posedCount > 0) this.clearPoses();
   }
 
   /** Steps n frames forward, wrapping past the end to the start (the `]` key). */
   advance(n = 1): void {
-    this.setFrame(this.wrap(this.current + n));
+    this.setFrame(this.wrap(this.clock.frame + n));
   }
 
   /** Steps n frames back, wrapping before the start to the end (the `[` key). */
   rewind(n = 1): void {
-    this.setFrame(this.wrap(this.current - n));
+    this.setFrame(this.wrap(this.clock.frame - n));
   }
 
   /** While playing, advances by `seconds × fps` frames, wrapping like advance(). */
   tick(seconds: number): void {
-    if (this.playing && seconds > 0) this.setFrame(this.wrap(this.current + seconds * this.fps));
+    if (this.playing && seconds > 0) this.setFrame(this.wrap(this.clock.frame + seconds * this.fps));
   }
 
   /** Maps a frame into [start, end + 1): one period of end - start + 1 frames. */
@@ -151,18 +166,19 @@ export class Engine {
   setMode(mode: Mode): void {
     if (mode === this.sceneMode) return;
     this.sceneMode = mode;
-    for (let i = 0; i < this.size; i++) if (this.nodes[i].mode === null) this.dirty[i] = 1;
+    for (let i = 0; i < this.size; i++) if (this.modes[i] === null) this.dirty[i] = 1;
   }
 
   /** Sets one node's mode override (null follows the scene). */
   setNodeMode(i: number, mode: Mode | null): void {
     this.nodes[i].mode = mode;
+    this.modes[i] = mode;
     this.dirty[i] = 1;
   }
 
   /** The mode node i is evaluated in. */
   modeOf(i: number): Mode {
-    return this.nodes[i].mode ?? this.sceneMode;
+    return this.modes[i] ?? this.sceneMode;
   }
 
   /** Holds node i at an unkeyed local matrix until the frame changes or its keys change. */
@@ -196,30 +212,30 @@ export class Engine {
    * Recomputes what changed since the last update: all animated nodes after a
    * frame change, plus posed, re-moded or edited nodes, then the world matrices
    * of those and their descendants. Returns (and reports to listeners) the
-   * indices whose matrices changed, parents first. The array is reused by the
-   * next update; copy it to keep it.
+   * indices whose matrices changed, parents first. The array is a view that
+   * later updates overwrite; copy it to keep it.
    */
-  update(): number[] {
-    const changed = this.changed;
-    changed.length = 0;
-    for (let i = 0; i < this.size; i++) this.localChanged[i] = this.updateLocal(i) ? 1 : 0;
+  update(): Int32Array {
+    const changed = this.changedBuf;
+    let count = 0;
     for (let k = 0; k < this.size; k++) {
       const i = this.order[k];
       const p = this.parents[i];
-      if (this.localChanged[i] || (p >= 0 && this.worldChanged[p])) {
-        if (p < 0) copyMatrix(this.worldBuf, 16 * i, this.localBuf, 16 * i);
-        else multiplyAffine(this.worldBuf, 16 * i, this.worldBuf, 16 * p, this.localBuf, 16 * i);
+      if (this.updateLocal(i) || (p >= 0 && this.worldChanged[p] === 1)) {
+        if (p < 0) copy(this.worldBuf, 16 * i, this.localBuf, 16 * i);
+        else mulAffine(this.worldBuf, 16 * i, this.worldBuf, 16 * p, this.localBuf, 16 * i);
         this.worldChanged[i] = 1;
-        changed.push(i);
+        changed[count++] = i;
       } else this.worldChanged[i] = 0;
     }
     this.frameDirty = false;
     this.allDirty = false;
-    if (changed.length > 0) {
+    const list = this.changedViews[count] ?? (this.changedViews[count] = changed.subarray(0, count));
+    if (count > 0) {
       const listeners = this.listeners;
-      for (let k = 0; k < listeners.length; k++) listeners[k](changed);
+      for (let k = 0; k < listeners.length; k++) listeners[k](list);
     }
-    return changed;
+    return list;
   }
 
   /** Node i's local matrix after the last update (a live view; do not write). */
@@ -263,44 +279,59 @@ export class Engine {
    * every node's mode. outWorld may be omitted.
    */
   evaluateAll(frame: number, outLocal: Float64Array, outWorld?: Float64Array, mode?: Mode): void {
+    this.probe.frame = frame;
     for (let i = 0; i < this.size; i++) {
-      this.nodes[i].timeline.evaluate(scratch, frame, mode ?? this.modeOf(i));
-      copyMatrix(outLocal, 16 * i, scratch, 0);
+      this.timelines[i].evaluateAt(scratch, this.probe, mode ?? this.modeOf(i));
+      copy(outLocal, 16 * i, scratch, 0);
     }
     if (!outWorld) return;
     for (let k = 0; k < this.size; k++) {
       const i = this.order[k];
       const p = this.parents[i];
-      if (p < 0) copyMatrix(outWorld, 16 * i, outLocal, 16 * i);
-      else multiplyAffine(outWorld, 16 * i, outWorld, 16 * p, outLocal, 16 * i);
+      if (p < 0) copy(outWorld, 16 * i, outLocal, 16 * i);
+      else mulAffine(outWorld, 16 * i, outWorld, 16 * p, outLocal, 16 * i);
     }
   }
 
   /** Writes node i's world matrix at `frame` (timelines only, no poses) into out; O(depth). */
   evaluateWorld(out: Float64Array, i: number, frame: number, mode?: Mode): Float64Array {
-    this.nodes[i].timeline.evaluate(out, frame, mode ?? this.modeOf(i));
+    this.probe.frame = frame;
+    this.timelines[i].evaluateAt(out, this.probe, mode ?? this.modeOf(i));
     for (let p = this.parents[i]; p >= 0; p = this.parents[p]) {
-      this.nodes[p].timeline.evaluate(scratch, frame, mode ?? this.modeOf(p));
-      multiplyAffine(out, 0, scratch, 0, out, 0);
+      this.timelines[p].evaluateAt(scratch, this.probe, mode ?? this.modeOf(p));
+      mulAffine(out, 0, scratch, 0, out, 0);
     }
     return out;
   }
 
+  /** Recomputes node i's local matrix if needed; returns whether it may have changed. */
   private updateLocal(i: number): boolean {
-    const node = this.nodes[i];
-    const timeline = node.timeline;
+    const timeline = this.timelines[i];
     if (timeline.version !== this.versions[i]) {
       this.versions[i] = timeline.version;
       this.dropPose(i);
       this.dirty[i] = 1;
     }
-    if (!(this.allDirty || this.dirty[i] || (this.frameDirty && timeline.size > 1))) return false;
+    const forced = this.allDirty || this.dirty[i] === 1;
+    if (!forced && !(this.frameDirty && timeline.size > 1)) return false;
     this.dirty[i] = 0;
-    if (this.posed[i]) copyMatrix(scratch, 0, this.poseBuf, 16 * i);
-    else timeline.evaluate(scratch, this.current, node.mode ?? this.sceneMode);
-    if (!this.allDirty && sameMatrix(this.localBuf, 16 * i, scratch, 0)) return false;
-    copyMatrix(this.localBuf, 16 * i, scratch, 0);
-    return true;
+    const mode = this.modes[i] ?? this.sceneMode;
+    if (forced) {
+      // First update, an edit, a pose or a mode change (rare): compare, so
+      // that an edit which changes nothing reports nothing.
+      if (this.posed[i]) copy(scratch, 0, this.poseBuf, 16 * i);
+      else timeline.evaluateAt(scratch, this.clock, mode);
+      this.held[i] = this.posed[i] ? -2 : timeline.heldKey;
+      if (!this.allDirty && same(this.localBuf, 16 * i, scratch)) return false;
+      copy(this.localBuf, 16 * i, scratch, 0);
+      return true;
+    }
+    // A frame change: evaluate in place; the same key held before and after means no change.
+    timeline.evaluateAt(this.localViews[i], this.clock, mode);
+    const held = timeline.heldKey;
+    const unchanged = held >= 0 && held === this.held[i];
+    this.held[i] = held;
+    return !unchanged;
   }
 
   private dropPose(i: number): void {

@@ -1,59 +1,113 @@
 // The interpolation kernels, one per mode, in a table keyed by mode. Each
-// fills `out` with the local matrix a fraction t in (0, 1) of the way through
-// the segment from keys[k] to keys[k + 1]; the timeline has already found
-// the segment and handled holds and exact key frames.
-// Invariants: kernels read only prepared key data (keys.ts) and module
-// scratch, write only `out`, and allocate nothing.
+// fills `out` with the local matrix a fraction seg.t in (0, 1) of the way
+// through the segment between the keys packed at d[seg.a..] and d[seg.b..]
+// (keys.ts layout); the timeline has already found the segment and handled
+// holds and exact key frames.
+// polar-slerp and catmull-rom recompose [R(q)·S t; 0 1] inline (the formula
+// of math's composeTransform, checked against it in tests/anim/kernels.test.ts):
+// this is the per-frame hot path, and the fused form makes one pass.
+// Invariants: kernels read only packed key data, the segment and module
+// scratch, write only `out`, and allocate nothing. The segment comes in an
+// object, not as number arguments, so the polymorphic dispatch never boxes
+// a double (nor do the helpers' calls).
 // Cost: step 16 copies; linear-matrix 16 lerps; polar-slerp 12 lerps, two
-// sines and a compose; catmull-rom 12 Hermite evaluations, three slerps.
-import { composeTransform, hermite, lerpArray, slerpDirect } from '../math';
+// sines, a square root and 27 multiply-adds; catmull-rom 12 Hermite terms and
+// three slerps (two with precomputed angles, one with an acos).
 import type { Mode } from './mode';
-import type { Key } from './keys';
+import { ARC, DS, DT, M, Q, QIN, QOUT, S, T } from './keys';
 
-/** Writes the matrix at fraction t of segment k into out. */
-export type Kernel = (out: Float64Array, keys: readonly Key[], k: number, t: number) => void;
+/** The segment being evaluated: offsets of its two packed keys, its length in frames, the fraction. */
+export interface Segment {
+  a: number;
+  b: number;
+  h: number;
+  t: number;
+}
 
-const T = new Float64Array(3);
-const Q = new Float64Array(4);
-const S = new Float64Array(9);
+/** Writes the matrix at the segment's fraction into out. */
+export type Kernel = (out: Float64Array, d: Float64Array, seg: Segment) => void;
+
+const TS = new Float64Array(12);
 const QA = new Float64Array(4);
 const QB = new Float64Array(4);
+const QC = new Float64Array(4);
 
 /** The key matrix at the start of the segment (held until the next key). */
-function step(out: Float64Array, keys: readonly Key[], k: number): void {
-  const m = keys[k].matrix;
-  for (let i = 0; i < 16; i++) out[i] = m[i];
+function step(out: Float64Array, d: Float64Array, seg: Segment): void {
+  const a = seg.a + M;
+  for (let i = 0; i < 16; i++) out[i] = d[a + i];
 }
 
 /** The handout's naive approach: every matrix entry lerped on its own. */
-function linearMatrix(out: Float64Array, keys: readonly Key[], k: number, t: number): void {
-  const a = keys[k].matrix;
-  const b = keys[k + 1].matrix;
-  for (let i = 0; i < 16; i++) out[i] = a[i] + (b[i] - a[i]) * t;
+function linearMatrix(out: Float64Array, d: Float64Array, seg: Segment): void {
+  const a = seg.a + M;
+  const b = seg.b + M;
+  const t = seg.t;
+  for (let i = 0; i < 16; i++) out[i] = d[a + i] + (d[b + i] - d[a + i]) * t;
 }
 
-/** Translation and stretch lerped, rotation slerped, recomposed as [R·S t; 0 1]. */
-function polarSlerp(out: Float64Array, keys: readonly Key[], k: number, t: number): void {
-  const a = keys[k];
-  const b = keys[k + 1];
-  lerpArray(T, a.t, b.t, t);
-  lerpArray(S, a.s, b.s, t);
-  slerpPrepared(Q, a.q, b.q, a.omega, a.invSin, t);
-  composeTransform(out, T, Q, S);
+/**
+ * Translation and stretch lerped, rotation slerped, recomposed, in one pass
+ * straight into `out`: the mode the studio plays by default, so nothing here
+ * is a call or a trip through scratch memory.
+ */
+function polarSlerp(out: Float64Array, d: Float64Array, seg: Segment): void {
+  const a = seg.a;
+  const b = seg.b;
+  const t = seg.t;
+  const invSin = d[a + ARC + 1];
+  const wa = invSin === 0 ? 1 - t : Math.sin((1 - t) * d[a + ARC]) * invSin;
+  const wb = invSin === 0 ? t : Math.sin(t * d[a + ARC]) * invSin;
+  let x = wa * d[a + Q] + wb * d[b + Q];
+  let y = wa * d[a + Q + 1] + wb * d[b + Q + 1];
+  let z = wa * d[a + Q + 2] + wb * d[b + Q + 2];
+  let w = wa * d[a + Q + 3] + wb * d[b + Q + 3];
+  const n = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
+  x *= n; y *= n; z *= n; w *= n;
+  const x2 = x + x, y2 = y + y, z2 = z + z;
+  const xx = x * x2, yy = y * y2, zz = z * z2, xy = x * y2, xz = x * z2, yz = y * z2, wx = w * x2, wy = w * y2, wz = w * z2;
+  const r00 = 1 - yy - zz, r10 = xy + wz, r20 = xz - wy;
+  const r01 = xy - wz, r11 = 1 - xx - zz, r21 = yz + wx;
+  const r02 = xz + wy, r12 = yz - wx, r22 = 1 - xx - yy;
+  for (let c = 0; c < 3; c++) {
+    const i = a + S + 3 * c;
+    const j = b + S + 3 * c;
+    const s0 = d[i] + (d[j] - d[i]) * t;
+    const s1 = d[i + 1] + (d[j + 1] - d[i + 1]) * t;
+    const s2 = d[i + 2] + (d[j + 2] - d[i + 2]) * t;
+    out[4 * c] = r00 * s0 + r01 * s1 + r02 * s2;
+    out[4 * c + 1] = r10 * s0 + r11 * s1 + r12 * s2;
+    out[4 * c + 2] = r20 * s0 + r21 * s1 + r22 * s2;
+    out[4 * c + 3] = 0;
+  }
+  out[12] = d[a + T] + (d[b + T] - d[a + T]) * t;
+  out[13] = d[a + T + 1] + (d[b + T + 1] - d[a + T + 1]) * t;
+  out[14] = d[a + T + 2] + (d[b + T + 2] - d[a + T + 2]) * t;
+  out[15] = 1;
 }
 
 /** Translation and stretch on time-aware Catmull-Rom (Hermite) splines, rotation on squad. */
-function catmullRom(out: Float64Array, keys: readonly Key[], k: number, t: number): void {
-  const a = keys[k];
-  const b = keys[k + 1];
-  const h = b.frame - a.frame;
-  hermite(T, a.t, a.dt, b.t, b.dt, h, t);
-  hermite(S, a.s, a.ds, b.s, b.ds, h, t);
-  slerpPrepared(QA, a.q, b.q, a.omega, a.invSin, t);
-  slerpPrepared(QB, a.qOut, b.qIn, a.omegaC, a.invSinC, t);
-  slerpDirect(Q, QA, QB, 2 * t * (1 - t));
-  composeTransform(out, T, Q, S);
+function catmullRom(out: Float64Array, d: Float64Array, seg: Segment): void {
+  const a = seg.a;
+  const b = seg.b;
+  const t = seg.t;
+  const t2 = t * t;
+  const t3 = t2 * t;
+  const h00 = 2 * t3 - 3 * t2 + 1;
+  const h10 = (t3 - 2 * t2 + t) * seg.h;
+  const h01 = 3 * t2 - 2 * t3;
+  const h11 = (t3 - t2) * seg.h;
+  for (let i = 0; i < 3; i++) TS[9 + i] = h00 * d[a + T + i] + h10 * d[a + DT + i] + h01 * d[b + T + i] + h11 * d[b + DT + i];
+  for (let i = 0; i < 9; i++) TS[i] = h00 * d[a + S + i] + h10 * d[a + DS + i] + h01 * d[b + S + i] + h11 * d[b + DS + i];
+  slerpArc(QA, d, a + Q, b + Q, a + ARC, seg);
+  slerpArc(QB, d, a + QOUT, b + QIN, a + ARC + 2, seg);
+  outer.t = 2 * t * (1 - t);
+  slerpUnit(QC, QA, QB, outer);
+  compose(out, TS, QC);
 }
+
+/** The parameter of squad's outer slerp, 2t(1 - t). */
+const outer: Segment = { a: 0, b: 0, h: 0, t: 0 };
 
 /** Kernels by mode. */
 export const KERNELS: Readonly<Record<Mode, Kernel>> = {
@@ -64,21 +118,51 @@ export const KERNELS: Readonly<Record<Mode, Kernel>> = {
 };
 
 /**
- * Slerp between fixed unit quaternions with the angle omega and 1/sin(omega)
- * precomputed (keys.ts); a normalised lerp when the angle is tiny. No
- * shortest-path flip: keys are already sign-aligned.
+ * Slerp at seg.t between the fixed unit quaternions at d[qa..] and d[qb..],
+ * with the angle and 1/sin of it precomputed at d[arc], d[arc + 1]; a
+ * normalised lerp when the angle is tiny. No flip: keys are sign-aligned.
  */
-function slerpPrepared(out: Float64Array, a: Float64Array, b: Float64Array, omega: number, invSin: number, t: number): void {
-  let wa: number;
-  let wb: number;
-  if (invSin === 0) {
-    wa = 1 - t;
-    wb = t;
-  } else {
-    wa = Math.sin((1 - t) * omega) * invSin;
-    wb = Math.sin(t * omega) * invSin;
-  }
+function slerpArc(out: Float64Array, d: Float64Array, qa: number, qb: number, arc: number, seg: Segment): void {
+  const t = seg.t;
+  const invSin = d[arc + 1];
+  const wa = invSin === 0 ? 1 - t : Math.sin((1 - t) * d[arc]) * invSin;
+  const wb = invSin === 0 ? t : Math.sin(t * d[arc]) * invSin;
+  const x = wa * d[qa] + wb * d[qb], y = wa * d[qa + 1] + wb * d[qb + 1];
+  const z = wa * d[qa + 2] + wb * d[qb + 2], w = wa * d[qa + 3] + wb * d[qb + 3];
+  const n = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
+  out[0] = x * n; out[1] = y * n; out[2] = z * n; out[3] = w * n;
+}
+
+/**
+ * Slerp at u.t between any two unit quaternions, without the shortest-path
+ * flip (squad's outer interpolation, whose ends are close). Like math's
+ * slerpDirect, but without Math.hypot, which allocates in V8.
+ */
+function slerpUnit(out: Float64Array, a: Float64Array, b: Float64Array, u: Segment): void {
+  const t = u.t;
+  const omega = Math.acos(Math.min(1, Math.max(-1, a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3])));
+  const inv = omega > 1e-6 ? 1 / Math.sin(omega) : 0;
+  const wa = inv === 0 ? 1 - t : Math.sin((1 - t) * omega) * inv;
+  const wb = inv === 0 ? t : Math.sin(t * omega) * inv;
   const x = wa * a[0] + wb * b[0], y = wa * a[1] + wb * b[1], z = wa * a[2] + wb * b[2], w = wa * a[3] + wb * b[3];
   const n = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
   out[0] = x * n; out[1] = y * n; out[2] = z * n; out[3] = w * n;
+}
+
+/** out = [R(q)·s t; 0 1] with s = ts[0..9) and t = ts[9..12) (math's composeTransform, fused). */
+function compose(out: Float64Array, ts: Float64Array, q: Float64Array): void {
+  const x = q[0], y = q[1], z = q[2], w = q[3];
+  const x2 = x + x, y2 = y + y, z2 = z + z;
+  const xx = x * x2, yy = y * y2, zz = z * z2, xy = x * y2, xz = x * z2, yz = y * z2, wx = w * x2, wy = w * y2, wz = w * z2;
+  const r00 = 1 - yy - zz, r10 = xy + wz, r20 = xz - wy;
+  const r01 = xy - wz, r11 = 1 - xx - zz, r21 = yz + wx;
+  const r02 = xz + wy, r12 = yz - wx, r22 = 1 - xx - yy;
+  for (let c = 0; c < 3; c++) {
+    const s0 = ts[3 * c], s1 = ts[3 * c + 1], s2 = ts[3 * c + 2];
+    out[4 * c] = r00 * s0 + r01 * s1 + r02 * s2;
+    out[4 * c + 1] = r10 * s0 + r11 * s1 + r12 * s2;
+    out[4 * c + 2] = r20 * s0 + r21 * s1 + r22 * s2;
+    out[4 * c + 3] = 0;
+  }
+  out[12] = ts[9]; out[13] = ts[10]; out[14] = ts[11]; out[15] = 1;
 }

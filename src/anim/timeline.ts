@@ -2,14 +2,23 @@
 // matrix) keys, plus the evaluation of any real-valued frame in any mode.
 // Invariants: keys are sorted by strictly increasing integer frame; there is
 // always at least one key (removing the last one is refused); `version` grows
-// on every edit. Each key's decomposition and spline data are recomputed once
-// after an edit (on the next evaluation), never per frame.
-// Cost: set/remove O(n) (array insert plus re-preparing the keys);
-// evaluate O(1) for sequential playback through a cached cursor, O(log n)
-// after a seek, then one small kernel per mode; no allocation.
+// on every edit. The keys' decompositions and spline data (keys.ts) are
+// packed once after an edit (on the next evaluation), never per frame.
+// Cost: set/remove O(n) (array insert plus re-packing the keys); evaluate
+// O(1) for sequential playback through a cached cursor, O(log n) after a
+// seek, then one small kernel per mode; no allocation.
 import type { Mode } from './mode';
-import { type Key, createKey, prepareKeys } from './keys';
-import { KERNELS } from './kernels';
+import { M, STRIDE, packKeys } from './keys';
+import { KERNELS, type Segment } from './kernels';
+
+/**
+ * A frame held in an object. Hot loops (the engine) pass frames this way:
+ * handing a fractional number to a function the JIT does not inline boxes
+ * it, one allocation per call; a field read allocates nothing.
+ */
+export interface FrameRef {
+  frame: number;
+}
 
 /** One keyframe as given to a Timeline. */
 export interface KeyInput {
@@ -17,34 +26,47 @@ export interface KeyInput {
   matrix: ArrayLike<number>;
 }
 
+/** Bound once: under Node's CommonJS transform each call through an import binding is a getter call. */
+const kernels = KERNELS;
+const segment: Segment = { a: 0, b: 0, h: 0, t: 0 };
+const at: FrameRef = { frame: 0 };
+
 /** Keyframes of one object, sorted by frame; evaluates any frame in any mode. */
 export class Timeline {
   /** Grows by one on every successful edit; the engine watches it. */
   version = 0;
-  private readonly keys: Key[] = [];
+  /**
+   * After evaluate(): the index of the key whose matrix was returned as is
+   * (a hold, an exact key frame, or step mode), or -1 for an in-between.
+   * Two evaluations with the same held key and no edit give the same matrix.
+   */
+  heldKey = 0;
+  private readonly keyFrames: number[] = [];
+  private readonly matrices: Float64Array[] = [];
+  private data: Float64Array = new Float64Array(0);
   private cursor = 0;
   private stale = true;
 
   /** Builds a timeline from at least one key; a repeated frame keeps the last matrix. */
   constructor(keys: Iterable<KeyInput>) {
     for (const k of keys) this.set(k.frame, k.matrix);
-    if (this.keys.length === 0) throw new RangeError('a timeline needs at least one keyframe');
+    if (this.keyFrames.length === 0) throw new RangeError('a timeline needs at least one keyframe');
     this.version = 0;
   }
 
   /** Number of keys (at least 1). */
   get size(): number {
-    return this.keys.length;
+    return this.keyFrames.length;
   }
 
   /** Frame of the first key. */
   get firstFrame(): number {
-    return this.keys[0].frame;
+    return this.keyFrames[0];
   }
 
   /** Frame of the last key. */
   get lastFrame(): number {
-    return this.keys[this.keys.length - 1].frame;
+    return this.keyFrames[this.keyFrames.length - 1];
   }
 
   /** Adds a key at an integer frame, or replaces the matrix of the key already there. */
@@ -52,52 +74,53 @@ export class Timeline {
     if (!Number.isInteger(frame)) throw new RangeError(`keyframe frames are integers, got ${frame}`);
     if (matrix.length !== 16) throw new RangeError(`a keyframe matrix has 16 numbers, got ${matrix.length}`);
     const i = this.search(frame);
-    if (i < this.keys.length && this.keys[i].frame === frame) {
-      this.keys[i].matrix.set(matrix);
+    if (i < this.keyFrames.length && this.keyFrames[i] === frame) {
+      this.matrices[i].set(matrix);
     } else {
-      this.keys.splice(i, 0, createKey(frame, matrix));
+      this.keyFrames.splice(i, 0, frame);
+      this.matrices.splice(i, 0, Float64Array.from(matrix));
     }
     this.edited();
   }
 
   /** Removes the key at `frame`; refuses (returns false) when there is none or it is the last one. */
   remove(frame: number): boolean {
-    if (this.keys.length <= 1) return false;
+    if (this.keyFrames.length <= 1) return false;
     const i = this.search(frame);
-    if (i >= this.keys.length || this.keys[i].frame !== frame) return false;
-    this.keys.splice(i, 1);
+    if (i >= this.keyFrames.length || this.keyFrames[i] !== frame) return false;
+    this.keyFrames.splice(i, 1);
+    this.matrices.splice(i, 1);
     this.edited();
     return true;
   }
 
   /** The key frames in increasing order (a new array). */
   frames(): number[] {
-    return this.keys.map((k) => k.frame);
+    return this.keyFrames.slice();
   }
 
   /** Whether a key sits exactly at `frame`. */
   has(frame: number): boolean {
-    const i = this.search(frame);
-    return i < this.keys.length && this.keys[i].frame === frame;
+    return this.indexOf(frame) >= 0;
   }
 
   /** A copy of the key's matrix at `frame`, or null when there is no key there. */
   matrixAt(frame: number): Float64Array | null {
-    const i = this.search(frame);
-    return i < this.keys.length && this.keys[i].frame === frame ? new Float64Array(this.keys[i].matrix) : null;
+    const i = this.indexOf(frame);
+    return i >= 0 ? new Float64Array(this.matrices[i]) : null;
   }
 
   /** Frame of the nearest key strictly before `frame`, or null. */
   prevKey(frame: number): number | null {
     const i = this.search(frame);
-    return i > 0 ? this.keys[i - 1].frame : null;
+    return i > 0 ? this.keyFrames[i - 1] : null;
   }
 
   /** Frame of the nearest key strictly after `frame`, or null. */
   nextKey(frame: number): number | null {
     let i = this.search(frame);
-    if (i < this.keys.length && this.keys[i].frame <= frame) i++;
-    return i < this.keys.length ? this.keys[i].frame : null;
+    if (i < this.keyFrames.length && this.keyFrames[i] <= frame) i++;
+    return i < this.keyFrames.length ? this.keyFrames[i] : null;
   }
 
   /**
@@ -106,58 +129,79 @@ export class Timeline {
    * last's; exactly on a key it returns that key's matrix in every mode.
    */
   evaluate(out: Float64Array, frame: number, mode: Mode): Float64Array {
+    at.frame = frame;
+    return this.evaluateAt(out, at, mode);
+  }
+
+  /** evaluate() with the frame read from `ref.frame` (allocation-free in hot loops). */
+  evaluateAt(out: Float64Array, ref: FrameRef, mode: Mode): Float64Array {
     if (this.stale) this.prepare();
-    const keys = this.keys;
-    const last = keys.length - 1;
-    if (!(frame > keys[0].frame)) return copy16(out, keys[0].matrix);
-    if (frame >= keys[last].frame) return copy16(out, keys[last].matrix);
-    const k = this.locate(frame);
-    const a = keys[k];
-    if (frame === a.frame) return copy16(out, a.matrix);
-    const t = (frame - a.frame) / (keys[k + 1].frame - a.frame);
-    KERNELS[mode](out, keys, k, t);
+    const frame = ref.frame;
+    const frames = this.keyFrames;
+    const last = frames.length - 1;
+    if (!(frame > frames[0])) return this.hold(out, 0);
+    if (frame >= frames[last]) return this.hold(out, last);
+    const k = this.locate(ref);
+    if (frame === frames[k]) return this.hold(out, k);
+    segment.a = k * STRIDE;
+    segment.b = segment.a + STRIDE;
+    segment.h = frames[k + 1] - frames[k];
+    segment.t = (frame - frames[k]) / segment.h;
+    kernels[mode](out, this.data, segment);
+    this.heldKey = mode === 'step' ? k : -1;
     return out;
   }
 
-  /** Index of the segment [k, k+1) holding `frame`, for keys[0] < frame < keys[last]. */
-  private locate(frame: number): number {
-    const keys = this.keys;
+  /** Copies key k's matrix into out. */
+  private hold(out: Float64Array, k: number): Float64Array {
+    this.heldKey = k;
+    const d = this.data;
+    const o = k * STRIDE + M;
+    for (let i = 0; i < 16; i++) out[i] = d[o + i];
+    return out;
+  }
+
+  /** Index of the segment [k, k+1) holding the frame, for frames[0] < frame < frames[last]. */
+  private locate(ref: FrameRef): number {
+    const frame = ref.frame;
+    const frames = this.keyFrames;
     let k = this.cursor;
-    if (k < keys.length - 1 && keys[k].frame <= frame) {
-      if (frame < keys[k + 1].frame) return k;
-      if (k + 2 < keys.length && frame < keys[k + 2].frame) return (this.cursor = k + 1);
+    if (k < frames.length - 1 && frames[k] <= frame) {
+      if (frame < frames[k + 1]) return k;
+      if (k + 2 < frames.length && frame < frames[k + 2]) return (this.cursor = k + 1);
     }
     k = this.search(frame);
-    if (k === keys.length || keys[k].frame > frame) k--;
+    if (k === frames.length || frames[k] > frame) k--;
     return (this.cursor = k);
   }
 
   /** First index whose frame is >= `frame` (binary search). */
   private search(frame: number): number {
-    const keys = this.keys;
+    const frames = this.keyFrames;
     let lo = 0;
-    let hi = keys.length;
+    let hi = frames.length;
     while (lo < hi) {
       const mid = (lo + hi) >>> 1;
-      if (keys[mid].frame < frame) lo = mid + 1;
+      if (frames[mid] < frame) lo = mid + 1;
       else hi = mid;
     }
     return lo;
   }
 
+  /** Index of the key at exactly `frame`, or -1. */
+  private indexOf(frame: number): number {
+    const i = this.search(frame);
+    return i < this.keyFrames.length && this.keyFrames[i] === frame ? i : -1;
+  }
+
   private edited(): void {
     this.version++;
     this.stale = true;
-    if (this.cursor >= this.keys.length - 1) this.cursor = 0;
+    if (this.cursor >= this.keyFrames.length - 1) this.cursor = 0;
   }
 
   private prepare(): void {
-    prepareKeys(this.keys);
+    this.data = packKeys(this.data, this.keyFrames, this.matrices);
     this.stale = false;
   }
-}
-
-function copy16(out: Float64Array, m: Float64Array): Float64Array {
-  for (let i = 0; i < 16; i++) out[i] = m[i];
-  return out;
 }

@@ -115,6 +115,14 @@ describe('update and change notification', () => {
     expect(Array.from(e.local(0))).toEqual(tr(1, 0, 0));
   });
 
+  it('a pose set before the first update is what the first update shows', () => {
+    const e = small();
+    e.setPose(1, tr(4, 4, 4));
+    e.update();
+    expect(Array.from(e.local(1))).toEqual(tr(4, 4, 4));
+    expect(Array.from(e.world(1))).toEqual(tr(4, 4, 4));
+  });
+
   it('a pose holds until a key is set; the key is then what shows', () => {
     const e = small();
     e.setFrame(5);

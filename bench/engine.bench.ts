@@ -1,0 +1,172 @@
+// Engine benchmark: per-frame evaluation (local matrices of every object in
+// each mode, then world matrices) of a 1,000-object scene with 10 keys per
+// object, against three.js's AnimationMixer playing the same poses as
+// position / quaternion / scale tracks on 1,000 Object3Ds plus
+// scene.updateMatrixWorld(): same objects, same hierarchy, same frames.
+// Reports ns per object per frame and bytes allocated per frame (heap growth
+// over a window with no GC; the goal is 0).
+import { setFlagsFromString } from 'node:v8';
+import { runInNewContext } from 'node:vm';
+import { PerformanceObserver } from 'node:perf_hooks';
+import * as THREE from 'three';
+import { Engine, type EngineNode, MODES, type Mode, Timeline } from '../src/anim';
+import { composeTransform } from '../src/math';
+import type { BenchReport } from './report';
+
+const OBJECTS = 1000;
+const KEYS = 10;
+const SPACING = 10; // frames between keys
+const FPS = 24;
+const GROUP = 10; // each group: one root, nine children
+const FRAMES = 4000;
+
+setFlagsFromString('--expose-gc');
+const gc = runInNewContext('gc') as () => void;
+
+/** A small deterministic generator (mulberry32). */
+function random(seed: number): () => number {
+  let a = seed;
+  return () => {
+    a = (a + 0x6d2b79f5) | 0;
+    let t = Math.imul(a ^ (a >>> 15), 1 | a);
+    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+interface Pose {
+  t: [number, number, number];
+  q: [number, number, number, number];
+  s: [number, number, number];
+}
+
+/** Random poses: translation, rotation (unit quaternion), positive axis scale. */
+function poses(rand: () => number): Pose[][] {
+  return Array.from({ length: OBJECTS }, () => Array.from({ length: KEYS }, () => {
+    const q = [rand() - 0.5, rand() - 0.5, rand() - 0.5, rand() - 0.5];
+    const n = Math.hypot(...q);
+    return {
+      t: [rand() * 10 - 5, rand() * 10 - 5, rand() * 10 - 5] as Pose['t'],
+      q: q.map((x) => x / n) as Pose['q'],
+      s: [0.5 + rand(), 0.5 + rand(), 0.5 + rand()] as Pose['s'],
+    };
+  }));
+}
+
+const parentOf = (i: number) => (i % GROUP === 0 ? -1 : i - (i % GROUP));
+
+/** Frame k of the playback: sub-frame steps through the keyed range, wrapping. */
+const frameAt = (k: number) => (k * 0.37) % ((KEYS - 1) * SPACING);
+
+function buildEngine(all: Pose[][]): Engine {
+  const m = new Float64Array(16);
+  const nodes: EngineNode[] = all.map((keys, i) => ({
+    name: `o${i}`,
+    parent: parentOf(i),
+    mode: null,
+    timeline: new Timeline(keys.map((p, k) => ({
+      frame: k * SPACING,
+      matrix: composeTransform(m, Float64Array.from(p.t), Float64Array.from(p.q), Float64Array.from([p.s[0], 0, 0, 0, p.s[1], 0, 0, 0, p.s[2]])),
+    }))),
+  }));
+  return new Engine(nodes, { start: 0, end: (KEYS - 1) * SPACING, fps: FPS, mode: 'polar-slerp' });
+}
+
+function buildThree(all: Pose[][]): { mixer: THREE.AnimationMixer; scene: THREE.Scene } {
+  const scene = new THREE.Scene();
+  const objects = all.map((_, i) => {
+    const o = new THREE.Object3D();
+    o.name = `o${i}`;
+    return o;
+  });
+  objects.forEach((o, i) => (parentOf(i) < 0 ? scene : objects[parentOf(i)]).add(o));
+  const times = Array.from({ length: KEYS }, (_, k) => (k * SPACING) / FPS);
+  const tracks = all.flatMap((keys, i) => [
+    new THREE.VectorKeyframeTrack(`o${i}.position`, times, keys.flatMap((p) => p.t)),
+    new THREE.QuaternionKeyframeTrack(`o${i}.quaternion`, times, keys.flatMap((p) => p.q)),
+    new THREE.VectorKeyframeTrack(`o${i}.scale`, times, keys.flatMap((p) => p.s)),
+  ]);
+  const mixer = new THREE.AnimationMixer(scene);
+  mixer.clipAction(new THREE.AnimationClip('bench', -1, tracks)).play();
+  return { mixer, scene };
+}
+
+interface Measure {
+  nsPerObject: number;
+  bytesPerFrame: number;
+}
+
+/** A frame loop under test. */
+type Loop = (k: number) => void;
+
+const ROUNDS = 5;
+
+/**
+ * Times each loop over FRAMES frames, ROUNDS times interleaved (so load from
+ * other processes hits all alike) keeping each loop's best round, then
+ * measures each loop's heap growth over 500 frames after a full GC.
+ */
+function measureAll(loops: Loop[]): Measure[] {
+  const best = loops.map(() => Infinity);
+  for (const loop of loops) for (let k = 0; k < FRAMES; k++) loop(k);
+  for (let r = 0; r < ROUNDS; r++) {
+    loops.forEach((loop, i) => {
+      const t0 = process.hrtime.bigint();
+      for (let k = 0; k < FRAMES; k++) loop(k);
+      best[i] = Math.min(best[i], Number(process.hrtime.bigint() - t0));
+    });
+  }
+  return loops.map((loop, i) => ({ nsPerObject: best[i] / (FRAMES * OBJECTS), bytesPerFrame: allocated(loop) }));
+}
+
+/** Average heap growth per frame over a window too short for a scavenge (checked). */
+function allocated(loop: Loop): number {
+  let gcs = 0;
+  const observer = new PerformanceObserver((list) => { gcs += list.getEntries().length; });
+  gc();
+  observer.observe({ entryTypes: ['gc'] });
+  const window = 500;
+  const before = process.memoryUsage().heapUsed;
+  for (let k = 0; k < window; k++) loop(k + 7);
+  const after = process.memoryUsage().heapUsed;
+  observer.disconnect();
+  return gcs > 0 ? NaN : Math.max(0, Math.round((after - before) / window));
+}
+
+/** Runs the benchmark. */
+export async function run(): Promise<BenchReport> {
+  const all = poses(random(42));
+  const engine = buildEngine(all);
+  const three = buildThree(all);
+  const modes = {} as Record<Mode, { nsPerObject: number; bytesPerFrame: number }>;
+  const loops: Loop[] = MODES.map((mode) => (k) => {
+    engine.setMode(mode);
+    engine.setFrame(frameAt(k));
+    engine.update();
+  });
+  loops.push((k) => {
+    three.mixer.setTime(frameAt(k) / FPS);
+    three.scene.updateMatrixWorld();
+  });
+  const results = measureAll(loops);
+  const rows: BenchReport['rows'] = MODES.map((mode, i) => {
+    modes[mode] = { nsPerObject: round(results[i].nsPerObject), bytesPerFrame: results[i].bytesPerFrame };
+    return { engine: 'inbetween', mode, 'ns/object': results[i].nsPerObject, 'bytes/frame': results[i].bytesPerFrame };
+  });
+  const t = results[MODES.length];
+  rows.push({ engine: 'three.js AnimationMixer', mode: 'linear + slerp', 'ns/object': t.nsPerObject, 'bytes/frame': t.bytesPerFrame });
+  const threeRatio = round(t.nsPerObject / modes['polar-slerp'].nsPerObject);
+  return {
+    title: `Engine: ${OBJECTS} objects x ${KEYS} keys, local + world matrices per frame (${FRAMES} frames)`,
+    rows,
+    notes: [
+      `three.js ratio (our polar-slerp speed / three.js speed): ${threeRatio}x`,
+      'ns/object: best of 5 interleaved rounds; bytes/frame: heap growth over 500 frames after a full GC (NaN if a GC ran)',
+    ],
+    json: { threeRatio, modes, three: { nsPerObject: round(t.nsPerObject), bytesPerFrame: t.bytesPerFrame } },
+  };
+}
+
+function round(x: number): number {
+  return Math.round(x * 100) / 100;
+}
