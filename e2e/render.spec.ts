@@ -134,6 +134,13 @@ test('survives losing and restoring the WebGL context', async ({ page }) => {
   await expect.poll(() => pixelAt(page, 0, 0.5, 0.5)).toEqual(before);
 });
 
+test('a shader that fails to compile throws with the info log', async ({ page }) => {
+  await open(page, '?manip=none');
+  const message = await page.evaluate(() => window.demo.shaderError());
+  expect(message).toMatch(/vertex shader failed to compile/);
+  expect(message).toMatch(/undefinedThing/);
+});
+
 test.describe('at device scale factor 2', () => {
   test.use({ deviceScaleFactor: 2 });
   test('sizes the drawing buffer from clientWidth x devicePixelRatio', async ({ page }) => {

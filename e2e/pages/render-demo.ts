@@ -10,6 +10,7 @@ import {
   FlyController, hitManipulator, manipulatorBasis, perspective, projectPoint, Renderer, viewProjection,
   type DrawItem, type FrameDesc, type Ghost, type ManipulatorKind, type Pane, type PickResult,
 } from '../../src/render';
+import { createProgram } from '../../src/render/program';
 
 const params = new URLSearchParams(location.search);
 const canvas = document.getElementById('viewport') as HTMLCanvasElement;
@@ -182,6 +183,15 @@ const demo = {
     }
     const total = performance.now() - start;
     return { cpuMs: cpu / frames, frameMs: total / frames, drawCalls: renderer.stats.drawCalls, instances: renderer.stats.instances };
+  },
+  /** The error a shader that does not compile throws (the driver's info log included). */
+  shaderError(): string {
+    try {
+      createProgram(renderer.gl, '#version 300 es\nvoid main() { gl_Position = vec4(undefinedThing); }', '#version 300 es\nvoid main() {}');
+      return 'compiled';
+    } catch (e) {
+      return (e as Error).message;
+    }
   },
   /** A fly camera from pane 0's pose, so tests can check controllers against the renderer. */
   fly(): FlyController {
