@@ -53,7 +53,9 @@ export function axisLabel(v: number): string {
   return String(Math.round(v * 100) / 100);
 }
 
-const PAD_L = 34, PAD_R = 8, PAD_T = 6, GAP = 16, PAD_B = 14;
+const PAD_L = 34, PAD_R = 8, PAD_T = 4, GAP = 8, PAD_B = 14;
+/** Room at the top of each chart for its title; the axis maximum sits just below it. */
+const HEAD = 14;
 
 /** The plot widget: a titled box with a canvas (`data-testid=speed-plot`) and a legend. */
 export class SpeedPlot {
@@ -119,8 +121,8 @@ export class SpeedPlot {
     const cw = w / dpr, ch = h / dpr;
     ctx.clearRect(0, 0, cw, ch);
     const chartH = (ch - PAD_T - GAP - PAD_B) / 2;
-    this.chart(ctx, cw, PAD_T, chartH, 'angular', this.angularMax, '°/f');
-    this.chart(ctx, cw, PAD_T + chartH + GAP, chartH, 'linear', this.linearMax, 'u/f');
+    this.chart(ctx, cw, PAD_T, chartH, 'angular', this.angularMax, 'turn, °/frame');
+    this.chart(ctx, cw, PAD_T + chartH + GAP, chartH, 'linear', this.linearMax, 'move, units/frame');
     this.frameAxis(ctx, cw, ch);
   }
 
@@ -129,14 +131,16 @@ export class SpeedPlot {
   }
 
   private chart(ctx: CanvasRenderingContext2D, cw: number, top: number, height: number,
-    which: 'angular' | 'linear', max: number, unit: string): void {
+    which: 'angular' | 'linear', max: number, title: string): void {
     const left = PAD_L, right = cw - PAD_R, bottom = top + height;
     ctx.fillStyle = '#191b20';
     ctx.fillRect(left, top, right - left, height);
     ctx.strokeStyle = '#2c3038';
     ctx.lineWidth = 1;
     ctx.beginPath();
-    ctx.moveTo(left, top + height / 2 + 0.5); ctx.lineTo(right, top + height / 2 + 0.5);
+    const mid = Math.round(bottom - (height - HEAD) / 2) + 0.5;
+    ctx.moveTo(left, mid); ctx.lineTo(right, mid);
+    ctx.moveTo(left, top + HEAD + 0.5); ctx.lineTo(right, top + HEAD + 0.5);
     ctx.stroke();
     this.keyLines(ctx, cw, top, bottom);
     for (let i = 0; i < this.series.length; i++) this.line(ctx, cw, this.series[i], this.series[i][which], top, height, max);
@@ -144,10 +148,14 @@ export class SpeedPlot {
     ctx.fillStyle = '#9298a5';
     ctx.font = '10px system-ui, sans-serif';
     ctx.textAlign = 'right';
-    ctx.textBaseline = 'top';
-    ctx.fillText(axisLabel(max), left - 4, top);
+    ctx.textBaseline = 'middle';
+    ctx.fillText(axisLabel(max), left - 4, top + HEAD);
     ctx.textBaseline = 'bottom';
-    ctx.fillText(unit, left - 4, bottom);
+    ctx.fillText('0', left - 4, bottom);
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'top';
+    ctx.fillStyle = 'rgba(190, 196, 208, 0.85)';
+    ctx.fillText(title, left + 4, top + 2);
   }
 
   private keyLines(ctx: CanvasRenderingContext2D, cw: number, top: number, bottom: number): void {
@@ -179,7 +187,7 @@ export class SpeedPlot {
     ctx.beginPath();
     for (let k = 0; k < s.count; k++) {
       const x = this.x(this.start + k + 0.5, cw);
-      const y = top + height - (Math.min(values[k], max) / max) * (height - 1);
+      const y = top + height - (Math.min(values[k], max) / max) * (height - HEAD);
       if (k === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
     }
     ctx.stroke();
