@@ -1,7 +1,8 @@
 // Shared Playwright fixture: every spec fails on a console error or an
 // uncaught page error. Import `test` and `expect` from here, not from
 // @playwright/test.
-import { test as base, expect } from '@playwright/test';
+import { test as base, expect, type Page } from '@playwright/test';
+import { inflateSync } from 'node:zlib';
 
 export const test = base.extend<{ failOnConsoleErrors: void }>({
   failOnConsoleErrors: [
@@ -19,3 +20,127 @@ export const test = base.extend<{ failOnConsoleErrors: void }>({
 });
 
 export { expect };
+
+// ---- studio helpers (e2e/studio-*.spec.ts) ----
+
+/** A column-major 4x4 translation, optionally with a uniform scale. */
+export function translation(x: number, y: number, z: number, s = 1): number[] {
+  return [s, 0, 0, 0, 0, s, 0, 0, 0, 0, s, 0, x, y, z, 1];
+}
+
+/** A column-major 4x4 rotation about Y by `deg` degrees, at (x, y, z). */
+export function rotationY(deg: number, x = 0, y = 0, z = 0): number[] {
+  const a = (deg * Math.PI) / 180, c = Math.cos(a), s = Math.sin(a);
+  return [c, 0, -s, 0, 0, 1, 0, 0, s, 0, c, 0, x, y, z, 1];
+}
+
+/** A small valid scene for tests: a parent cube with keys at 0, 10, 20 and a child sphere. */
+export function testScene(overrides: Record<string, unknown> = {}): Record<string, unknown> {
+  return {
+    format: 'inbetween-scene',
+    version: 1,
+    name: 'Test',
+    timeline: { fps: 24, start: 0, end: 30, interpolation: 'polar-slerp' },
+    background: [0.1, 0.1, 0.12],
+    materials: [{ name: 'Red', color: [0.8, 0.15, 0.1], shininess: 32 }, { name: 'Blue', color: [0.15, 0.3, 0.85], shininess: 64 }],
+    objects: [
+      {
+        name: 'Box', parent: null, mesh: 'Cube', material: 'Red', matrix: translation(0, 0.5, 0),
+        keyframes: [
+          { frame: 0, matrix: translation(-2, 0.5, 0) },
+          { frame: 10, matrix: rotationY(90, 0, 1.5, 0) },
+          { frame: 20, matrix: rotationY(180, 2, 0.5, 0) },
+        ],
+      },
+      { name: 'Ball', parent: 'Box', mesh: 'Sphere', material: 'Blue', matrix: translation(0, 1.2, 0, 0.5) },
+    ],
+    cameras: [
+      { name: 'Front', matrix: [1, 0, 0, 0, 0, 0.9578, -0.2873, 0, 0, 0.2873, 0.9578, 0, 0, 3.5, 9, 1], fovY: 45, near: 0.1, far: 100 },
+      { name: 'Top', matrix: [1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 10, 0, 1], fovY: 45, near: 0.1, far: 100 },
+    ],
+    ...overrides,
+  };
+}
+
+/** Serves `scene` (an object or text) at test-scenes/NAME and opens the studio on it with ?scene=. */
+export async function openScene(page: Page, scene: Record<string, unknown> | string, name = 'test.json'): Promise<void> {
+  const body = typeof scene === 'string' ? scene : JSON.stringify(scene);
+  await page.route(`**/test-scenes/${name}`, (route) => route.fulfill({ status: 200, contentType: 'application/json', body }));
+  await page.goto(`/?scene=test-scenes/${name}`);
+  await waitReady(page);
+}
+
+/** Waits until the studio has drawn its first frame. */
+export async function waitReady(page: Page): Promise<void> {
+  await expect(page.locator('body[data-ready=true]')).toBeAttached();
+}
+
+/** The current frame as the page shows it. */
+export async function currentFrame(page: Page): Promise<number> {
+  return Number(await page.getByTestId('current-frame').textContent());
+}
+
+/** The frames of the visible keyframe markers (selected object), sorted. */
+export async function markerFrames(page: Page): Promise<number[]> {
+  const frames = await page.getByTestId('keyframe-marker').evaluateAll((els) => els.map((e) => Number(e.getAttribute('data-frame'))));
+  return frames.sort((a, b) => a - b);
+}
+
+/** Selects an object through the outliner. */
+export async function selectObject(page: Page, name: string): Promise<void> {
+  await page.locator(`[data-testid=object-item][data-name="${name}"] > .row`).click();
+  await expect(page.locator(`[data-testid=object-item][data-name="${name}"]`)).toHaveAttribute('aria-selected', 'true');
+}
+
+/** Decoded RGBA pixels of a PNG (8-bit, non-interlaced, colour type 2 or 6, as Chromium writes them). */
+export function decodePng(png: Buffer): { width: number; height: number; data: Uint8Array } {
+  let pos = 8;
+  let width = 0, height = 0, type = 6;
+  const idat: Buffer[] = [];
+  while (pos < png.length) {
+    const len = png.readUInt32BE(pos);
+    const kind = png.toString('ascii', pos + 4, pos + 8);
+    const body = png.subarray(pos + 8, pos + 8 + len);
+    if (kind === 'IHDR') {
+      width = body.readUInt32BE(0);
+      height = body.readUInt32BE(4);
+      type = body[9];
+      if (body[8] !== 8 || body[12] !== 0 || (type !== 2 && type !== 6)) throw new Error('unsupported PNG');
+    } else if (kind === 'IDAT') idat.push(body);
+    pos += 12 + len;
+  }
+  const bpp = type === 6 ? 4 : 3;
+  const raw = inflateSync(Buffer.concat(idat));
+  const stride = width * bpp;
+  const out = new Uint8Array(width * height * 4);
+  const prev = new Uint8Array(stride), line = new Uint8Array(stride);
+  for (let y = 0; y < height; y++) {
+    const filter = raw[y * (stride + 1)];
+    for (let i = 0; i < stride; i++) {
+      const x = raw[y * (stride + 1) + 1 + i];
+      const a = i >= bpp ? line[i - bpp] : 0, b = prev[i], c = i >= bpp ? prev[i - bpp] : 0;
+      const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+      const pred = filter === 0 ? 0 : filter === 1 ? a : filter === 2 ? b : filter === 3 ? (a + b) >> 1 : pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+      line[i] = (x + pred) & 255;
+    }
+    for (let xPix = 0; xPix < width; xPix++) {
+      for (let k = 0; k < 4; k++) out[(y * width + xPix) * 4 + k] = k < bpp ? line[xPix * bpp + k] : 255;
+    }
+    prev.set(line);
+  }
+  return { width, height, data: out };
+}
+
+/** How many pixels differ by more than `tolerance` in any channel. */
+export function pixelDifference(a: Uint8Array, b: Uint8Array, tolerance = 2): number {
+  let count = 0;
+  for (let i = 0; i < a.length; i += 4) {
+    for (let k = 0; k < 3; k++) {
+      if (Math.abs(a[i + k] - b[i + k]) > tolerance) {
+        count++;
+        break;
+      }
+    }
+  }
+  return count;
+}

@@ -1,9 +1,28 @@
-// Page entry (temporary harness check): clears the viewport through WebGL2.
-const canvas = document.getElementById('viewport') as HTMLCanvasElement;
-canvas.width = 320;
-canvas.height = 200;
-const gl = canvas.getContext('webgl2', { preserveDrawingBuffer: true });
-if (!gl) throw new Error('WebGL2 unavailable');
-gl.clearColor(0.2, 0.4, 0.6, 1);
-gl.clear(gl.COLOR_BUFFER_BIT);
-document.body.dataset.ready = 'true';
+// Page entry of the studio (index.html): styles, the Studio, the start scene.
+// Invariants: a page without WebGL2 (or without storage) still explains
+// itself in text instead of failing silently.
+// Cost: one Studio per page.
+import './styles/studio.css';
+import { Studio } from './app';
+
+function storage(): Storage | null {
+  try {
+    const s = window.localStorage;
+    s.getItem('inbetween.probe');
+    return s;
+  } catch {
+    return null; // storage disabled: no autosave
+  }
+}
+
+try {
+  const studio = new Studio(document.body, storage());
+  void studio.start(location.search);
+} catch (err) {
+  const message = document.createElement('p');
+  message.className = 'fatal';
+  message.setAttribute('role', 'alert');
+  message.textContent = `The studio could not start: ${err instanceof Error ? err.message : String(err)}`;
+  document.body.replaceChildren(message);
+  throw err;
+}

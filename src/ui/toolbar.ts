@@ -73,15 +73,15 @@ export class Toolbar {
       ]),
       el('div', { class: 'group', attrs: { role: 'group', 'aria-label': 'Edit' } }, [this.undo, this.redo]),
       el('div', { class: 'group', attrs: { role: 'group', 'aria-label': 'Playback' } }, [
-        button('⏮', 'First frame (Home)', act('first-frame'), { attrs: { 'aria-label': 'First frame' } }),
+        button('|◀', 'First frame (Home)', act('first-frame'), { attrs: { 'aria-label': 'First frame' } }),
         button('◀', 'Previous frame ([)', act('prev-frame'), { attrs: { 'aria-label': 'Previous frame' } }),
         this.play,
         button('▶', 'Next frame (])', act('next-frame'), { attrs: { 'aria-label': 'Next frame' } }),
-        button('⏭', 'Last frame (End)', act('last-frame'), { attrs: { 'aria-label': 'Last frame' } }),
+        button('▶|', 'Last frame (End)', act('last-frame'), { attrs: { 'aria-label': 'Last frame' } }),
         el('span', { class: 'frame', attrs: { title: 'Current frame' } }, [this.frame, this.end]),
         el('label', { class: 'fps' }, [this.fps, el('span', { text: 'fps' })]),
       ]),
-      el('label', { class: 'group mode' }, [el('span', { class: 'muted', text: 'Interp.' }), this.mode]),
+      el('label', { class: 'group mode' }, [el('span', { class: 'muted mode-label', text: 'Interpolation' }), this.mode]),
       this.viewSlot,
       el('div', { class: 'group end' }, [
         el('a', { text: '2D lab', attrs: { href: './lab.html', title: 'The 2D interpolation lab', target: '_blank', rel: 'noopener' } }),
