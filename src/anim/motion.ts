@@ -84,19 +84,27 @@ export function sampleSpeeds(outAngular: Float64Array, outLinear: Float64Array, 
 }
 
 /**
- * Chooses the ghost frames for a current frame: every key frame, and the
- * frames round(current) ± spacing·k for k = 1..count, all within start..end,
- * without duplicates and without the frame being shown (|f - current| < 0.5).
- * Writes them ascending into `out` (room for keys.length + 2·count) and returns
- * how many; a ghost is "before" when its frame is below `current`.
+ * Chooses the ghost frames for a current frame: the key frames (all of them,
+ * or only the nearest `keysEachSide` before and after it), and the frames
+ * round(current) ± spacing·k for k = 1..count, all within start..end, without
+ * duplicates and without the frame being shown (|f - current| < 0.5). `keys`
+ * ascends. Writes the frames ascending into `out` (room for keys.length +
+ * 2·count) and returns how many; a ghost is "before" when its frame is below
+ * `current`.
  */
 export function selectGhostFrames(out: Int32Array, current: number, keys: readonly number[], start: number,
-  end: number, spacing: number, count: number): number {
+  end: number, spacing: number, count: number, keysEachSide = Infinity): number {
   if (out.length < keys.length + 2 * count) throw new RangeError(`ghost buffer needs ${keys.length + 2 * count} entries`);
   const c = Math.round(current);
   const step = Math.max(1, Math.round(spacing));
   let n = 0;
-  for (let k = 0; k < keys.length; k++) n = take(out, n, keys[k], current, start, end);
+  let first = 0;
+  while (first < keys.length && keys[first] < current) first++;
+  let after = first;
+  while (after < keys.length && keys[after] <= current) after++;
+  const lo = Math.max(0, first - keysEachSide), hi = Math.min(keys.length, after + keysEachSide);
+  for (let k = lo; k < first; k++) n = take(out, n, keys[k], current, start, end);
+  for (let k = after; k < hi; k++) n = take(out, n, keys[k], current, start, end);
   for (let k = 1; k <= count; k++) {
     n = take(out, n, c - k * step, current, start, end);
     n = take(out, n, c + k * step, current, start, end);

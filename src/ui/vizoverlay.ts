@@ -1,6 +1,6 @@
 // Ghosts (onion skin) and the motion path, as an overlay provider of the
-// studio's draw list: for the selected object, translucent copies at its key
-// frames and at a spacing around the current frame (cool blue before, warm
+// studio's draw list: for the selected object, translucent copies at its
+// nearest key frames and at a spacing around the current frame (cool blue before, warm
 // orange after, fading with distance), and the world-space path of its origin
 // across the frame range with a dot per frame and a marker per keyframe. In the
 // compare view each pane shows them in its own mode.
@@ -22,6 +22,8 @@ export const SAMPLES_PER_FRAME = 4;
 /** Ghosts either side of the current frame, and their spacing in frames. */
 export const GHOST_COUNT = 3;
 export const GHOST_SPACING = 4;
+/** Key ghosts on each side of the current frame (the nearest keys; the path marks them all). */
+export const KEY_GHOSTS_EACH_SIDE = 3;
 /** The most objects (the selection and its descendants) a ghost copies. */
 export const MAX_GHOST_NODES = 32;
 
@@ -130,7 +132,8 @@ export class MotionOverlay implements OverlayProvider {
     this.refreshSubtree(engine, selected);
     const keys = this.source.keys();
     if (this.frames.length < keys.length + 2 * GHOST_COUNT) this.frames = new Int32Array(keys.length + 2 * GHOST_COUNT);
-    const count = selectGhostFrames(this.frames, engine.frame, keys, engine.start, engine.end, GHOST_SPACING, GHOST_COUNT);
+    const count = selectGhostFrames(this.frames, engine.frame, keys, engine.start, engine.end, GHOST_SPACING, GHOST_COUNT,
+      KEY_GHOSTS_EACH_SIDE);
     let used = 0;
     for (let g = 0; g < count; g++) {
       const f = this.frames[g];

@@ -125,6 +125,15 @@ describe('selectGhostFrames', () => {
     expect(pick(1, [0, 30, 40], 2, 2)).toEqual([0, 3, 5, 30]);
     expect(pick(5, [], 0, 1, 0, 6)).toEqual([4, 6]);
   });
+  it('can keep only the nearest keys on each side', () => {
+    const keys = [0, 3, 6, 9, 12, 15, 18, 21, 24];
+    const out = new Int32Array(keys.length + 2);
+    const n = selectGhostFrames(out, 12, keys, 0, 30, 10, 1, 2);
+    // keys 6, 9 before and 15, 18 after (12 is shown); 2 and 22 around it
+    expect(Array.from(out.subarray(0, n))).toEqual([2, 6, 9, 15, 18, 22]);
+    const m = selectGhostFrames(out, 13.2, keys, 0, 30, 10, 1, 1);
+    expect(Array.from(out.subarray(0, m))).toEqual([3, 12, 15, 23]);
+  });
   it('refuses a buffer that is too short', () => {
     expect(() => selectGhostFrames(new Int32Array(3), 0, [0, 10], 0, 30, 1, 1)).toThrow(RangeError);
   });
