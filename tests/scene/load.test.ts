@@ -76,3 +76,15 @@ describe('parseScene', () => {
     expect(Object.keys(r)).toEqual(['ok', 'errors']);
   });
 });
+
+describe('docs/scene-format.md', () => {
+  it('its complete example and its minimal scene load', async () => {
+    const { readFileSync } = await import('node:fs');
+    const { join } = await import('node:path');
+    const text = readFileSync(join(import.meta.dirname, '../../docs/scene-format.md'), 'utf8');
+    const block = /```json\n([\s\S]*?)\n```/.exec(text)?.[1] ?? '';
+    const r = parseScene(block, 'swing.json');
+    expect(r.ok ? r.scene.objects.map((o) => o.name) : r.errors).toEqual(['Floor', 'Pivot', 'Bob']);
+    expect(parseScene('{ "format": "inbetween-scene", "version": 1, "objects": [] }', 'min.json').ok).toBe(true);
+  });
+});
