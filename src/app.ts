@@ -34,6 +34,7 @@ import { TimelineStrip } from './ui/timeline';
 import { Toolbar } from './ui/toolbar';
 import { ViewBar } from './ui/viewbar';
 import { StudioActions } from './ui/actions';
+import { Viz } from './ui/viz';
 
 export type { OverlayProvider, OverlayContext, StudioPane } from './ui/drawlist';
 
@@ -60,6 +61,8 @@ export class Studio {
   readonly clock = new PlayClock();
   /** Extra drawing (ghosts, motion paths) contributed to each redrawn frame. */
   readonly overlays: OverlayProvider[] = [];
+  /** Issue 5's views: ghosts, motion path, compare view, speed plot (src/ui/viz.ts). */
+  readonly viz: Viz;
   private readonly renderer: Renderer;
   private readonly draw = new DrawList();
   private readonly fly = new FlyKeys();
@@ -119,6 +122,7 @@ export class Studio {
     this.attachViewport();
     this.syncTools();
     this.syncHistory();
+    this.viz = new Viz(this);
   }
 
   /** Opens the start scene (`?scene=`, else the autosave, else the default example) and starts the loop. */

@@ -49,6 +49,11 @@ export class StudioActions {
       case 'undo': return this.replay(st.history.undo(), 'Undid');
       case 'redo': return this.replay(st.history.redo(), 'Redid');
       case 'help': return st.help.toggle();
+      case 'ghosts':
+      case 'motion-path':
+      case 'compare':
+      case 'speed':
+        return st.viz.toggle(action);
     }
   }
 
