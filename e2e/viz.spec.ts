@@ -45,7 +45,6 @@ test('each toggle flips aria-pressed, by button and by key', async ({ page }) =>
     await expect(b).toHaveAttribute('aria-pressed', 'false');
     await b.click();
     await expect(b).toHaveAttribute('aria-pressed', 'true');
-    await page.locator('canvas#viewport').focus();
     await page.keyboard.press(key);
     await expect(b).toHaveAttribute('aria-pressed', 'false');
   }
@@ -93,10 +92,30 @@ test('speed plot: 9°/frame under polar-slerp, a hump under linear-matrix, one l
   await expect(plot(page)).toHaveAttribute('data-modes', 'linear-matrix polar-slerp catmull-rom');
 });
 
+test('posing updates the path and the plot live, as if the pose were keyed', async ({ page }) => {
+  await open(page);
+  await page.getByTestId('speed-toggle').click();
+  await page.getByTestId('motion-path').click();
+  for (let i = 0; i < 5; i++) await page.keyboard.press(']');
+  await expect(page.getByTestId('current-frame')).toHaveText('5');
+  await expect(plot(page)).toHaveAttribute('data-peak-linear', '0.36');
+  const before = await page.locator('canvas#viewport').screenshot();
+  // Lift the box from y = 0.5 to 2.5 at frame 5, unkeyed: each half of the first
+  // segment becomes |(1.5, ±2, -1)| = 2.6926 units in 5 frames.
+  const y = page.getByLabel('Translation y');
+  await y.fill('2.5');
+  await y.press('Enter');
+  await expect(plot(page)).toHaveAttribute('data-peak-linear', '0.54');
+  expect((await page.locator('canvas#viewport').screenshot()).equals(before)).toBe(false);
+  // Leaving the frame drops the unkeyed pose: back to the keyed motion.
+  await page.getByRole('button', { name: 'Next frame' }).click();
+  await expect(page.getByTestId('current-frame')).toHaveText('6');
+  await expect(plot(page)).toHaveAttribute('data-peak-linear', '0.36');
+});
+
 test('golden: ghosts', async ({ page }) => {
   await open(page);
   await page.getByTestId('ghosts').click();
-  await page.locator('canvas#viewport').focus();
   for (let i = 0; i < 5; i++) await page.keyboard.press(']');
   await expect(page.getByTestId('current-frame')).toHaveText('5');
   await expect(page).toHaveScreenshot('studio-ghosts.png');
@@ -106,7 +125,6 @@ test('golden: motion path and speed plot', async ({ page }) => {
   await open(page);
   await page.getByTestId('motion-path').click();
   await page.getByTestId('speed-toggle').click();
-  await page.locator('canvas#viewport').focus();
   for (let i = 0; i < 7; i++) await page.keyboard.press(']');
   await expect(page.getByTestId('current-frame')).toHaveText('7');
   await expect(page).toHaveScreenshot('studio-path.png');
@@ -118,7 +136,6 @@ test('golden: compare view with paths, ghosts and the plot', async ({ page }) =>
   await page.getByTestId('motion-path').click();
   await page.getByTestId('ghosts').click();
   await page.getByTestId('speed-toggle').click();
-  await page.locator('canvas#viewport').focus();
   for (let i = 0; i < 5; i++) await page.keyboard.press(']');
   await expect(page.getByTestId('current-frame')).toHaveText('5');
   await expect(page.getByTestId('compare-pane')).toHaveCount(3);
