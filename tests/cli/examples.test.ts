@@ -33,12 +33,12 @@ describe('example scenes', () => {
   });
 
   for (const example of EXAMPLES) {
-    it(`${example.file} loads, saves canonically, has a camera, lights, a floor, and bakes`, () => {
+    it(`${example.file} loads, saves canonically, has a camera, lights, a floor (but in space), and bakes`, () => {
       const scene = load(example.file);
       expect(serializeScene(scene)).toBe(read(example.file));
       expect(scene.cameras.length).toBeGreaterThan(0);
       expect(scene.lights.length).toBeGreaterThan(0);
-      expect(scene.objects.some((o) => o.mesh === 'Plane')).toBe(true);
+      expect(scene.objects.some((o) => o.mesh === 'Plane')).toBe(example.file !== 'solar.json');
       let out = '';
       const code = main([example.file, '--world'], {
         stdout: (t) => { out += t; }, stderr: (t) => { throw new Error(t); },

@@ -64,9 +64,9 @@ export function robot(): Scene {
       limbObject('Right arm', [-0.72, 1.35, 0], 1, 18, ARM, 0.24),
     ],
     cameras: [
-      camera('Front three-quarter', [7.5, 4.2, 9.5], [0, 1.5, 0], 40),
-      camera('Side', [13, 2.2, 0], [0, 1.4, 0], 40),
-      camera('Follow', [3, 3, -9], [0, 1.5, 0], 45),
+      camera('Three-quarter', [9.5, 4.4, 8.5], [0, 1.2, -0.5], 45),
+      camera('Side', [17, 2.6, 0], [0, 1.3, 0], 40),
+      camera('Front', [2.5, 3, 14], [0, 1.5, 0], 40),
     ],
     lights: [
       { name: 'Key', position: [6, 10, 7], color: [1, 0.96, 0.9], intensity: 1 },

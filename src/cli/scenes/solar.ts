@@ -15,7 +15,7 @@ function spin(step: number, turns: number, after: (turn: M4) => M4 = (m) => m): 
 
 /** The solar system scene. */
 export function solar(): Scene {
-  const tilt = trs([8, 0, 0], axisAngle([0, 0, 1], 23.4));
+  const tilt = trs([9, 0, 0], axisAngle([0, 0, 1], 23.4));
   return makeScene({
     name: 'Solar system',
     timeline: { fps: 24, start: 0, end: END, interpolation: 'polar-slerp' },
@@ -25,26 +25,24 @@ export function solar(): Scene {
       { name: 'Earth', color: [0.16, 0.42, 0.9], shininess: 40 },
       { name: 'Moon', color: [0.72, 0.72, 0.7], shininess: 8 },
       { name: 'Mars', color: [0.82, 0.34, 0.18], shininess: 12 },
-      { name: 'Space floor', color: [0.08, 0.08, 0.14], shininess: 1 },
     ],
     objects: [
-      { name: 'Floor', mesh: 'Plane', material: 'Space floor', matrix: trs([0, -3, 0], undefined, [44, 1, 44]) },
-      { name: 'Sun', mesh: 'Sphere', material: 'Sun', keys: spin(30, 1, (m) => mul(m, trs([0, 0, 0], undefined, [3, 3, 3]))) },
+      { name: 'Sun', mesh: 'Sphere', material: 'Sun', keys: spin(30, 1, (m) => mul(m, trs([0, 0, 0], undefined, [4, 4, 4]))) },
       { name: 'Earth orbit', mesh: null, keys: spin(30, 1) },
-      { name: 'Earth', parent: 'Earth orbit', mesh: 'Sphere', material: 'Earth', keys: spin(5, 8, (m) => mul(mul(tilt, m), trs([0, 0, 0], undefined, [1.1, 1.1, 1.1]))) },
-      { name: 'Moon orbit', parent: 'Earth orbit', mesh: null, keys: spin(10, 4, (m) => mul(trs([8, 0, 0]), m)) },
-      { name: 'Moon', parent: 'Moon orbit', mesh: 'Sphere', material: 'Moon', matrix: trs([1.8, 0, 0], undefined, [0.35, 0.35, 0.35]) },
+      { name: 'Earth', parent: 'Earth orbit', mesh: 'Sphere', material: 'Earth', keys: spin(5, 8, (m) => mul(mul(tilt, m), trs([0, 0, 0], undefined, [1.6, 1.6, 1.6]))) },
+      { name: 'Moon orbit', parent: 'Earth orbit', mesh: null, keys: spin(10, 4, (m) => mul(trs([9, 0, 0]), m)) },
+      { name: 'Moon', parent: 'Moon orbit', mesh: 'Sphere', material: 'Moon', matrix: trs([2, 0, 0], undefined, [0.5, 0.5, 0.5]) },
       { name: 'Mars orbit', mesh: null, keys: spin(30, 0.53) },
-      { name: 'Mars', parent: 'Mars orbit', mesh: 'Sphere', material: 'Mars', matrix: trs([13, 0, 0], undefined, [0.7, 0.7, 0.7]) },
+      { name: 'Mars', parent: 'Mars orbit', mesh: 'Sphere', material: 'Mars', matrix: trs([14, 0, 0], undefined, [1.1, 1.1, 1.1]) },
     ],
     cameras: [
-      camera('Overview', [0, 13, 25], [0, 0, 0], 45),
-      camera('Top', [0, 34, 0.001], [0, 0, 0], 45, [0, 0, -1]),
-      camera('Low', [20, 2, 12], [0, 0, 0], 40),
+      camera('Overview', [0, 13, 25], [0, -1, 0], 45),
+      camera('Top', [0, 40, 0.001], [0, 0, 0], 45, [0, 0, -1]),
+      camera('Low', [24, 3, 16], [0, 0, 0], 40),
     ],
     lights: [
       { name: 'Sunlight', position: [0, 0, 0], color: [1, 0.95, 0.85], intensity: 1 },
-      { name: 'Fill', position: [0, 18, 24], color: [0.55, 0.6, 0.8], intensity: 0.5 },
+      { name: 'Glow', position: [0, 13, 25], color: [1, 0.97, 0.9], intensity: 0.9 },
     ],
   });
 }

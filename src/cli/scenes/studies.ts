@@ -51,7 +51,7 @@ export function shear(): Scene {
       ] },
       { name: 'Tower top', parent: 'Tower', mesh: 'Sphere', material: 'Gold', matrix: trs([0, 0.8, 0], undefined, [0.8, 0.4, 0.8]) },
     ],
-    cameras: [camera('Front', [0, 5.5, 12], [0, 1, -0.5], 45), camera('Above', [6, 10, 8], [0, 0.5, -1], 45)],
+    cameras: [camera('Front', [0, 6, 15], [0, 1, -0.5], 45), camera('Above', [8, 12, 10], [0, 0.5, -1], 45)],
     lights: LIGHTS,
   });
 }
@@ -66,12 +66,12 @@ export function mirror(): Scene {
     meshes: [{ name: 'Letter F', obj: LETTER_F, primitive: null }],
     materials: [FLOOR, { name: 'Ink', color: [0.2, 0.22, 0.3], shininess: 16 }, { name: 'Red', color: [0.85, 0.2, 0.2], shininess: 48 }, { name: 'Green', color: [0.2, 0.65, 0.3], shininess: 48 }],
     objects: [
-      floor(14),
+      floor(18),
       { name: 'Reference', mesh: 'Letter F', material: 'Ink', matrix: f(-4, 0, 1) },
       { name: 'Flip', mesh: 'Letter F', material: 'Red', keys: [[0, f(0, 0, 1)], [48, f(0, 0, -1)], [96, f(0, 0, 1)]] },
       { name: 'Mirrored turn', mesh: 'Letter F', material: 'Green', keys: [[0, f(4, 0, -1)], [48, f(4, 120, -1)], [96, f(4, 0, -1)]] },
     ],
-    cameras: [camera('Front', [0, 3.5, 11], [0, 1.1, 0], 45), camera('Behind', [2, 4, -10], [0, 1.1, 0], 45)],
+    cameras: [camera('Front', [0, 4.5, 15], [0, 1.1, 0], 45), camera('Behind', [3, 5, -14], [0, 1.1, 0], 45)],
     lights: LIGHTS,
   });
 }
@@ -89,13 +89,13 @@ export function turn(): Scene {
       { name: 'Blue', color: [0.2, 0.4, 0.88], shininess: 48 }, { name: 'Green', color: [0.22, 0.68, 0.32], shininess: 48 },
     ],
     objects: [
-      floor(14),
+      floor(16),
       ...modes.map(([name, mode, material], i) => ({
         name, mesh: 'Cube', material, interpolation: mode,
         keys: [[0, pointer(-4.5 + 3 * i, 0)], [48, pointer(-4.5 + 3 * i, 180)], [96, pointer(-4.5 + 3 * i, 0)]] as [number, M4][],
       })),
     ],
-    cameras: [camera('Three-quarter', [9, 7, 9], [0, 0.8, 0], 45), camera('Top', [0, 14, 0.001], [0, 0, 0], 45, [0, 0, -1])],
+    cameras: [camera('Three-quarter', [11, 8, 11], [0, 0.6, 0], 45), camera('Top', [0, 18, 0.001], [0, 0, 0], 45, [0, 0, -1])],
     lights: LIGHTS,
   });
 }
@@ -114,7 +114,7 @@ function path(u: number): { p: V3; d: V3 } {
 export function spline(): Scene {
   const keys = PATH_FRAMES.map((frame): [number, M4] => {
     const { p, d } = path((2 * Math.PI * frame) / 192);
-    return [frame, mul(frameAt(facing(d), p), trs([0, 0, 0], undefined, [1.4, 1.4, 1.4]))];
+    return [frame, mul(frameAt(facing(d), p), trs([0, 0, 0], undefined, [2, 2, 2]))];
   });
   return makeScene({
     name: 'Spline path',
@@ -127,9 +127,9 @@ export function spline(): Scene {
       { name: 'Dart', mesh: 'Dart', material: 'Paper', keys },
       { name: 'Dart (polar-slerp)', mesh: 'Dart', material: 'Orange', interpolation: 'polar-slerp', keys },
       { name: 'Key markers', mesh: null, matrix: trs([0, 0, 0]) },
-      ...keys.map(([frame, m]) => ({ name: `Key ${frame}`, parent: 'Key markers', mesh: 'Sphere', material: 'Marker', matrix: trs([m[12], m[13], m[14]], undefined, [0.18, 0.18, 0.18]) })),
+      ...keys.map(([frame, m]) => ({ name: `Key ${frame}`, parent: 'Key markers', mesh: 'Sphere', material: 'Marker', matrix: trs([m[12], m[13], m[14]], undefined, [0.22, 0.22, 0.22]) })),
     ],
-    cameras: [camera('Overview', [0, 11, 16], [0, 2, 0], 45), camera('Low', [12, 2.5, 8], [0, 2.4, 0], 45)],
+    cameras: [camera('Overview', [0, 11, 19], [0, 2.2, 0], 45), camera('Low', [17, 3, 11], [0, 2.4, 0], 45)],
     lights: LIGHTS,
   });
 }
