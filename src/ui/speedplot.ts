@@ -5,7 +5,8 @@
 // Invariants: entry k of a series is the interval [start + k, start + k + 1]
 // (src/anim/motion.ts) and is drawn at its middle, start + k + 0.5; both charts
 // share the x axis of the frame range; the y axes start at 0 and end at a
-// "nice" ceiling of the largest value shown. Text (title, legend, axis labels)
+// "nice" ceiling of the largest value shown, or below rare spikes, which are
+// then clipped and marked with a triangle (plotCeiling). Text (title, legend, axis labels)
 // enters the DOM through textContent; the canvas is sized from clientWidth ×
 // devicePixelRatio when drawn; drawing happens only in draw(), which the owner
 // calls when something changed. Cost: O(series × frames) path calls per draw,
@@ -46,6 +47,23 @@ export function seriesPeak(series: readonly SpeedSeries[], which: 'angular' | 'l
     for (let k = 0; k < series[i].count; k++) if (a[k] > peak) peak = a[k];
   }
   return peak;
+}
+
+/**
+ * The y-axis top for one chart: the nice ceiling of the largest value, unless a
+ * few spikes (a linear-matrix blend flipping through a flat pose turns up to
+ * 180° in one frame) exceed twice the 95th percentile of all entries; then the
+ * nice ceiling of 1.25 × that percentile, so the other lines keep their shape
+ * and the spikes are drawn clipped. Allocates a sorted copy (on data changes).
+ */
+export function plotCeiling(series: readonly SpeedSeries[], which: 'angular' | 'linear'): number {
+  const peak = seriesPeak(series, which);
+  const all: number[] = [];
+  for (const s of series) for (let k = 0; k < s.count; k++) all.push(s[which][k]);
+  if (all.length === 0) return niceCeiling(peak);
+  all.sort((a, b) => a - b);
+  const p95 = all[Math.min(all.length - 1, Math.floor(0.95 * all.length))];
+  return p95 > 0 && peak > 2 * p95 ? niceCeiling(1.25 * p95) : niceCeiling(peak);
 }
 
 /** Formats an axis value: at most 2 decimals, trailing zeros trimmed. */
@@ -90,8 +108,8 @@ export class SpeedPlot {
     this.keys = keys;
     this.start = start;
     this.end = Math.max(end, start + 1);
-    this.angularMax = niceCeiling(seriesPeak(series, 'angular'));
-    this.linearMax = niceCeiling(seriesPeak(series, 'linear'));
+    this.angularMax = plotCeiling(series, 'angular');
+    this.linearMax = plotCeiling(series, 'linear');
     this.title.textContent = name ? `Speed · ${name}` : 'Speed · no object selected';
     this.legend.replaceChildren(...series.map((s) => legendItem(s.mode)));
     const modes = series.map((s) => s.mode).join(' ');
@@ -191,6 +209,14 @@ export class SpeedPlot {
       if (k === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
     }
     ctx.stroke();
+    ctx.fillStyle = MODE_COLOURS[s.mode];
+    for (let k = 0; k < s.count; k++) {
+      if (values[k] <= max) continue;
+      const x = this.x(this.start + k + 0.5, cw), y = top + HEAD;
+      ctx.beginPath();
+      ctx.moveTo(x, y - 6); ctx.lineTo(x + 4, y); ctx.lineTo(x - 4, y);
+      ctx.fill();
+    }
   }
 
   private cursor(ctx: CanvasRenderingContext2D, cw: number, top: number, bottom: number): void {

@@ -1,6 +1,6 @@
 // The speed plot's scale helpers (the drawing itself is checked in e2e/viz.spec.ts).
 import { describe, expect, it } from 'vitest';
-import { axisLabel, niceCeiling, seriesPeak, type SpeedSeries } from '../../src/ui/speedplot';
+import { axisLabel, niceCeiling, plotCeiling, seriesPeak, type SpeedSeries } from '../../src/ui/speedplot';
 
 describe('niceCeiling', () => {
   it('rounds up to 1, 2, 2.5 or 5 times a power of ten', () => {
@@ -32,5 +32,21 @@ describe('seriesPeak and axisLabel', () => {
     expect(axisLabel(20)).toBe('20');
     expect(axisLabel(0.25)).toBe('0.25');
     expect(axisLabel(11.30993)).toBe('11.31');
+  });
+});
+
+describe('plotCeiling', () => {
+  const s = (mode: SpeedSeries['mode'], angular: number[]): SpeedSeries =>
+    ({ mode, angular: Float64Array.from(angular), linear: new Float64Array(angular.length), count: angular.length });
+  it('is the nice ceiling of the peak for ordinary data', () => {
+    expect(plotCeiling([s('polar-slerp', new Array(10).fill(9))], 'angular')).toBe(10);
+    expect(plotCeiling([s('linear-matrix', [6.34, 7.7, 9.16, 10.49, 11.31, 11.31, 10.49, 9.16, 7.7, 6.34])], 'angular')).toBe(20);
+    expect(plotCeiling([], 'angular')).toBe(1);
+    expect(plotCeiling([s('step', [0, 0, 0])], 'linear')).toBe(1);
+  });
+  it('stays below rare spikes: a flip of 180° in one frame among 3.75°/frame', () => {
+    const steady = new Array(40).fill(3.75);
+    const flipping = [...new Array(39).fill(3.75), 180];
+    expect(plotCeiling([s('polar-slerp', steady), s('linear-matrix', flipping)], 'angular')).toBe(5);
   });
 });
