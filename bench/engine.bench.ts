@@ -3,11 +3,9 @@
 // object, against three.js's AnimationMixer playing the same poses as
 // position / quaternion / scale tracks on 1,000 Object3Ds plus
 // scene.updateMatrixWorld(): same objects, same hierarchy, same frames.
-// Reports ns per object per frame and bytes allocated per frame (heap growth
-// over a window with no GC; the goal is 0).
-import { setFlagsFromString } from 'node:v8';
-import { runInNewContext } from 'node:vm';
-import { PerformanceObserver } from 'node:perf_hooks';
+// Reports ns per object per frame (best of interleaved rounds) and bytes
+// allocated per frame (V8's sampling heap profiler; the goal is 0).
+import { Session } from 'node:inspector';
 import * as THREE from 'three';
 import { Engine, type EngineNode, MODES, type Mode, Timeline } from '../src/anim';
 import { composeTransform } from '../src/math';
@@ -19,9 +17,6 @@ const SPACING = 10; // frames between keys
 const FPS = 24;
 const GROUP = 10; // each group: one root, nine children
 const FRAMES = 4000;
-
-setFlagsFromString('--expose-gc');
-const gc = runInNewContext('gc') as () => void;
 
 /** A small deterministic generator (mulberry32). */
 function random(seed: number): () => number {
@@ -104,7 +99,7 @@ const ROUNDS = 5;
 /**
  * Times each loop over FRAMES frames, ROUNDS times interleaved (so load from
  * other processes hits all alike) keeping each loop's best round, then
- * measures each loop's heap growth over 500 frames after a full GC.
+ * measures what each loop allocates per frame.
  */
 function measureAll(loops: Loop[]): Measure[] {
   const best = loops.map(() => Infinity);
@@ -119,18 +114,49 @@ function measureAll(loops: Loop[]): Measure[] {
   return loops.map((loop, i) => ({ nsPerObject: best[i] / (FRAMES * OBJECTS), bytesPerFrame: allocated(loop) }));
 }
 
-/** Average heap growth per frame over a window too short for a scavenge (checked). */
+/** Calls an inspector method; in-process sessions answer synchronously. */
+function post<T>(session: Session, method: string, params: object = {}): T {
+  let result: T | undefined;
+  let failure: Error | null = null;
+  session.post(method, params, (err, r) => {
+    failure = err;
+    result = r as T;
+  });
+  if (failure) throw failure;
+  return result as T;
+}
+
+interface SampleNode {
+  callFrame: { functionName: string };
+  selfSize: number;
+  children: SampleNode[];
+}
+
+/**
+ * Bytes allocated per frame by the loop, from V8's sampling heap profiler
+ * (every allocation counts, also those a GC has already collected), over
+ * 2,000 frames, counting only allocations made inside the loop's frames.
+ */
 function allocated(loop: Loop): number {
-  let gcs = 0;
-  const observer = new PerformanceObserver((list) => { gcs += list.getEntries().length; });
-  gc();
-  observer.observe({ entryTypes: ['gc'] });
-  const window = 500;
-  const before = process.memoryUsage().heapUsed;
-  for (let k = 0; k < window; k++) loop(k + 7);
-  const after = process.memoryUsage().heapUsed;
-  observer.disconnect();
-  return gcs > 0 ? NaN : Math.max(0, Math.round((after - before) / window));
+  const session = new Session();
+  session.connect();
+  post(session, 'HeapProfiler.enable');
+  post(session, 'HeapProfiler.startSampling', { samplingInterval: 32, includeObjectsCollectedByMajorGC: true, includeObjectsCollectedByMinorGC: true });
+  const window = 2000;
+  sampledWindow(loop, window);
+  const { profile } = post<{ profile: { head: SampleNode } }>(session, 'HeapProfiler.stopSampling');
+  post(session, 'HeapProfiler.disable');
+  session.disconnect();
+  const inWindow = (n: SampleNode, inside: boolean): number => {
+    const now = inside || n.callFrame.functionName === 'sampledWindow';
+    return (now ? n.selfSize : 0) + n.children.reduce((sum, c) => sum + inWindow(c, now), 0);
+  };
+  return Math.round(inWindow(profile.head, false) / window);
+}
+
+/** The frames whose allocations are counted (found by name in the profile). */
+function sampledWindow(loop: Loop, frames: number): void {
+  for (let k = 0; k < frames; k++) loop(k + 7);
 }
 
 /** Runs the benchmark. */
@@ -161,7 +187,7 @@ export async function run(): Promise<BenchReport> {
     rows,
     notes: [
       `three.js ratio (our polar-slerp speed / three.js speed): ${threeRatio}x`,
-      'ns/object: best of 5 interleaved rounds; bytes/frame: heap growth over 500 frames after a full GC (NaN if a GC ran)',
+      'ns/object: best of 5 interleaved rounds; bytes/frame: all allocations in the frame loop (sampling heap profiler, 2,000 frames)',
     ],
     json: { threeRatio, modes, three: { nsPerObject: round(t.nsPerObject), bytesPerFrame: t.bytesPerFrame } },
   };
