@@ -4,8 +4,11 @@
 // (the original framework's transformation event).
 // Invariants: local(i)/world(i) are stable views into two flat buffers;
 // nodes are processed parents-first in a precomputed order (no recursion);
-// matrices are affine. update() and the evaluate* methods allocate nothing.
-// Cost: update O(changed nodes); evaluateAll O(n); evaluateWorld O(depth).
+// matrices are affine. update() and the evaluate* methods allocate nothing
+// (frames reach the timelines by reference, see FrameRef).
+// Cost: update is a flag check per node plus one kernel and one affine
+// product per changed node (~100 ns per animated object in polar-slerp, see
+// bench/engine.bench.ts); evaluateAll O(n); evaluateWorld O(depth).
 import type { Mode } from './mode';
 import type { FrameRef, Timeline } from './timeline';
 import { copyMatrix, graphOrder, multiplyAffine, sameMatrix } from './graph';
