@@ -252,6 +252,6 @@ export function describeType(v: Json | undefined): string {
   if (Array.isArray(v)) return 'an array';
   if (v instanceof Map) return 'an object';
   if (typeof v === 'boolean') return `${v}`;
-  if (typeof v === 'string') return 'a string';
+  if (typeof v === 'string') return v === '' ? 'an empty string' : 'a string';
   return Number.isFinite(v) ? `the number ${v}` : 'a number too large to represent';
 }

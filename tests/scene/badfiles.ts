@@ -83,7 +83,7 @@ export const cases: Case[] = [
   { name: 'duplicate object names', kind: 'validator', file: (d) => { d.objects[2].name = 'Root'; },
     expect: [`${F}: objects[2].name: duplicate object name "Root" (also objects[0])`] },
   { name: 'empty object name', kind: 'schema', file: (d) => { d.objects[2].name = ''; },
-    expect: [`${F}: objects[2].name: expected a non-empty string, got a string`] },
+    expect: [`${F}: objects[2].name: expected a non-empty string, got an empty string`] },
   { name: 'missing parent field', kind: 'schema', file: (d) => { delete d.objects[0].parent; },
     expect: [`${F}: objects[0].parent: missing; expected a non-empty string or null`] },
   { name: 'empty timeline range', kind: 'validator', file: (d) => { d.timeline.end = 0; },
