@@ -144,3 +144,44 @@ export function pixelDifference(a: Uint8Array, b: Uint8Array, tolerance = 2): nu
   }
   return count;
 }
+
+/** A scene camera as testScene() writes it. */
+export interface TestCamera {
+  matrix: number[];
+  fovY: number;
+}
+
+/** Page coordinates of world point `p` seen by `camera` (rigid camera-to-world) in canvas#viewport. */
+export async function projectToPage(page: Page, camera: TestCamera, p: readonly number[]): Promise<{ x: number; y: number }> {
+  const box = (await page.locator('canvas#viewport').boundingBox())!;
+  const m = camera.matrix;
+  const d = [p[0] - m[12], p[1] - m[13], p[2] - m[14]];
+  // camera space = R^T (p - t): dot with the camera's axes (columns 0, 1, 2)
+  const cx = d[0] * m[0] + d[1] * m[1] + d[2] * m[2];
+  const cy = d[0] * m[4] + d[1] * m[5] + d[2] * m[6];
+  const cz = d[0] * m[8] + d[1] * m[9] + d[2] * m[10];
+  const f = 1 / Math.tan((camera.fovY * Math.PI) / 360);
+  const aspect = box.width / box.height;
+  const ndcX = (f / aspect) * (cx / -cz);
+  const ndcY = f * (cy / -cz);
+  return { x: box.x + ((ndcX + 1) / 2) * box.width, y: box.y + ((1 - ndcY) / 2) * box.height };
+}
+
+/** A PNG of the viewport canvas's drawing buffer (read back from WebGL; overlays are not in it). */
+export async function canvasShot(page: Page): Promise<Buffer> {
+  const url = await page.evaluate(() => new Promise<string>((done) => {
+    // two frames later, so a redraw asked for by the last input has happened
+    requestAnimationFrame(() => requestAnimationFrame(() => done((document.getElementById('viewport') as HTMLCanvasElement).toDataURL('image/png'))));
+  }));
+  return Buffer.from(url.slice(url.indexOf(',') + 1), 'base64');
+}
+
+/** Resolves once the viewport shows something other than `before`. */
+export async function expectCanvasChange(page: Page, before: Buffer): Promise<Buffer> {
+  let after = before;
+  await expect.poll(async () => {
+    after = await canvasShot(page);
+    return after.equals(before);
+  }, { message: 'the viewport should change' }).toBe(false);
+  return after;
+}

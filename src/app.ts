@@ -84,7 +84,7 @@ export class Studio {
   private width = 0;
   private height = 0;
   private readonly tickFn = (now: number) => this.tick(now);
-  private readonly keySink = (code: string, down: boolean) => void setKey(this.keyState, code, down);
+  private readonly keySink = (code: string) => void setKey(this.keyState, code, true);
 
   constructor(root: HTMLElement, private readonly storage: StorageLike | null) {
     this.history = new History(500, () => this.syncHistory());
@@ -406,8 +406,10 @@ export class Studio {
       const f = this.clock.frameAt(now, e.fps, e.start, e.end);
       if (f !== e.frame) e.setFrame(f);
     }
-    if (this.fly.active() && this.fly.apply(now, this.keySink)) this.rig.keys(this.keyState, dt);
-    else if (anyKey(this.keyState)) clearKeys(this.keyState);
+    if (this.fly.active() || anyKey(this.keyState)) {
+      clearKeys(this.keyState);
+      if (this.fly.apply(now, this.keySink)) this.rig.keys(this.keyState, dt);
+    }
     if (e.update().length > 0) this.dirty = true;
     if (e.frame !== this.shownFrame) this.frameChanged();
     if (this.rig.version !== this.rigVersion) {

@@ -20,8 +20,8 @@ export const SHIFT_DELAY_MS = 150;
 const INDEX = new Map(FLY_CODES.map((code, i) => [code, i]));
 const SHIFTS = [INDEX.get('ShiftLeft')!, INDEX.get('ShiftRight')!];
 
-/** Receives each fly key's effective state. */
-export type KeySink = (code: string, down: boolean) => void;
+/** Receives each fly key that counts as held. */
+export type KeySink = (code: string) => void;
 
 /** Which fly keys are held, and since when. */
 export class FlyKeys {
@@ -73,13 +73,16 @@ export class FlyKeys {
     return i !== undefined && this.isEffective(i, now);
   }
 
-  /** Reports every fly key's effective state at `now` to `sink`; returns whether any is down. */
+  /**
+   * Reports each fly key held at `now` to `sink` (clear the receiving state
+   * first: ShiftLeft and ShiftRight may feed one field); returns whether any is.
+   */
   apply(now: number, sink: KeySink): boolean {
     let any = false;
     for (let i = 0; i < FLY_CODES.length; i++) {
-      const on = this.isEffective(i, now);
-      sink(FLY_CODES[i], on);
-      any ||= on;
+      if (!this.isEffective(i, now)) continue;
+      sink(FLY_CODES[i]);
+      any = true;
     }
     return any;
   }

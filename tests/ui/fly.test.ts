@@ -3,9 +3,7 @@ import { FlyKeys, SHIFT_DELAY_MS } from '../../src/ui/fly';
 
 function held(keys: FlyKeys, now: number): string[] {
   const out: string[] = [];
-  keys.apply(now, (code, down) => {
-    if (down) out.push(code);
-  });
+  keys.apply(now, (code) => out.push(code));
   return out;
 }
 
