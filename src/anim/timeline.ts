@@ -1,8 +1,8 @@
 // A keyframe timeline: the original framework's sorted set of (frame, 4x4
 // matrix) keys, plus the evaluation of any real-valued frame in any mode.
-// Invariants: keys are sorted by strictly increasing integer frame; there is
-// always at least one key (removing the last one is refused); `version` grows
-// on every edit. The keys' decompositions and spline data (keys.ts) are
+// Invariants: keys are sorted by strictly increasing integer frame, each
+// matrix affine (last row 0 0 0 1); there is always at least one key
+// (removing the last one is refused); `version` grows on every edit. The keys' decompositions and spline data (keys.ts) are
 // packed once after an edit (on the next evaluation), never per frame.
 // Cost: set/remove O(n) (array insert plus re-packing the keys); evaluate
 // O(1) for sequential playback through a cached cursor, O(log n) after a
@@ -69,17 +69,26 @@ export class Timeline {
     return this.keyFrames[this.keyFrames.length - 1];
   }
 
-  /** Adds a key at an integer frame, or replaces the matrix of the key already there. */
+  /**
+   * Adds a key at an integer frame, or replaces the matrix of the key already
+   * there. Keys are affine transforms: the last row is stored as 0 0 0 1 (so
+   * rounding noise from an inverse cannot make a scene file unloadable).
+   */
   set(frame: number, matrix: ArrayLike<number>): void {
     if (!Number.isInteger(frame)) throw new RangeError(`keyframe frames are integers, got ${frame}`);
     if (matrix.length !== 16) throw new RangeError(`a keyframe matrix has 16 numbers, got ${matrix.length}`);
     const i = this.search(frame);
+    let m: Float64Array;
     if (i < this.keyFrames.length && this.keyFrames[i] === frame) {
-      this.matrices[i].set(matrix);
+      m = this.matrices[i];
+      m.set(matrix);
     } else {
+      m = Float64Array.from(matrix);
       this.keyFrames.splice(i, 0, frame);
-      this.matrices.splice(i, 0, Float64Array.from(matrix));
+      this.matrices.splice(i, 0, m);
     }
+    m[3] = m[7] = m[11] = 0;
+    m[15] = 1;
     this.edited();
   }
 

@@ -69,6 +69,12 @@ describe('Timeline sorted set', () => {
     expect(() => new Timeline([])).toThrow('a timeline needs at least one keyframe');
   });
 
+  it('stores keys as affine transforms (last row 0 0 0 1)', () => {
+    const t = timeline(0);
+    t.set(4, [1, 0, 0, 1e-17, 0, 1, 0, 0, 0, 0, 1, -2e-18, 3, 4, 5, 0.9999999999999999]);
+    expect(Array.from(t.matrixAt(4) as Float64Array)).toEqual(tr(3, 4, 5));
+  });
+
   it('copies the matrices it is given', () => {
     const m = tr(1, 2, 3);
     const t = new Timeline([{ frame: 0, matrix: m }]);
