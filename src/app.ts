@@ -321,7 +321,8 @@ export class Studio {
     const t = scene.timeline;
     this.timeline.setRange(t.start, t.end);
     this.toolbar.setRange(t.end);
-    this.toolbar.setSceneName(scene.name);
+    this.outliner.setTitle(scene.name);
+    document.title = `${scene.name} — Inbetween`;
     this.errors.clear();
     this.history.clear();
     const frame = options.frame;

@@ -25,17 +25,26 @@ export interface OutlinerCallbacks {
 export class Outliner {
   readonly element: HTMLElement;
   private readonly tree: HTMLElement;
+  private readonly title: HTMLElement;
   private rows: HTMLElement[] = [];
   private selected = -1;
 
   constructor(private readonly callbacks: OutlinerCallbacks) {
     this.tree = el('ul', { class: 'tree', attrs: { role: 'tree', 'aria-label': 'Objects' } });
+    this.title = el('p', { class: 'scene-name', testid: 'scene-name' });
     this.element = el('nav', { class: 'panel outliner', testid: 'outliner', attrs: { 'aria-label': 'Outliner' } }, [
-      el('h2', { text: 'Objects' }),
+      el('h2', { text: 'Scene' }),
+      this.title,
       this.tree,
     ]);
     this.tree.addEventListener('click', (e) => this.pick(e.target));
     this.tree.addEventListener('keydown', (e) => this.onKey(e));
+  }
+
+  /** Shows the scene's name above the tree (as text). */
+  setTitle(name: string): void {
+    this.title.textContent = name;
+    this.title.title = name;
   }
 
   /** Replaces the tree. */

@@ -33,7 +33,6 @@ export class Toolbar {
   readonly fileInput: HTMLInputElement;
   /** Where view toggles (issue 5: ghosts, motion path, compare) are appended. */
   readonly viewSlot: HTMLElement;
-  private readonly sceneName: HTMLElement;
   private readonly examples: HTMLSelectElement;
   private readonly mode: HTMLSelectElement;
   private readonly play: HTMLButtonElement;
@@ -47,7 +46,6 @@ export class Toolbar {
     const act = (a: Action) => () => callbacks.onAction(a);
     this.fileInput = el('input', { testid: 'open-file', class: 'visually-hidden', attrs: { type: 'file', accept: '.json,application/json', tabindex: '-1', 'aria-label': 'Open a scene file' } });
     this.fileInput.addEventListener('change', () => this.takeFile());
-    this.sceneName = el('span', { class: 'scene-name', testid: 'scene-name' });
     this.examples = el('select', { testid: 'examples', attrs: { 'aria-label': 'Example scenes', title: 'Open an example scene' } });
     this.examples.addEventListener('change', () => this.takeExample());
     this.mode = el('select', { testid: 'interpolation', attrs: { 'aria-label': 'Interpolation mode', title: 'Scene interpolation mode' } });
@@ -64,7 +62,7 @@ export class Toolbar {
     this.viewSlot = el('div', { class: 'group views', attrs: { 'data-slot': 'views', role: 'group', 'aria-label': 'Views' } });
     for (const select of [this.examples, this.mode]) blurAfterPointerChoice(select);
     this.element = el('header', { class: 'toolbar', attrs: { role: 'toolbar', 'aria-label': 'Studio' } }, [
-      el('div', { class: 'group brand' }, [el('strong', { text: 'Inbetween' }), this.sceneName]),
+      el('div', { class: 'group brand' }, [el('strong', { text: 'Inbetween' })]),
       el('div', { class: 'group', attrs: { role: 'group', 'aria-label': 'File' } }, [
         button('Open', 'Open a scene file (F3, Ctrl+O)', act('open'), { testid: 'open' }),
         this.fileInput,
@@ -81,7 +79,7 @@ export class Toolbar {
         el('span', { class: 'frame', attrs: { title: 'Current frame' } }, [this.frame, this.end]),
         el('label', { class: 'fps' }, [this.fps, el('span', { text: 'fps' })]),
       ]),
-      el('label', { class: 'group mode' }, [el('span', { class: 'muted mode-label', text: 'Interpolation' }), this.mode]),
+      el('label', { class: 'group mode' }, [el('span', { class: 'muted mode-label', text: 'Mode' }), this.mode]),
       this.viewSlot,
       el('div', { class: 'group end' }, [
         el('a', { text: '2D lab', attrs: { href: './lab.html', title: 'The 2D interpolation lab', target: '_blank', rel: 'noopener' } }),
@@ -94,11 +92,6 @@ export class Toolbar {
   chooseFile(): void {
     this.fileInput.value = '';
     this.fileInput.click();
-  }
-
-  setSceneName(name: string): void {
-    this.sceneName.textContent = name;
-    this.sceneName.title = name;
   }
 
   setExamples(examples: readonly Example[]): void {
