@@ -2,7 +2,8 @@
 // and its entries. URLs are resolved against the page, so the build works
 // under any base path.
 // Invariants: failures come back as a message (never thrown), naming the URL
-// and the HTTP status; the example list falls back to the known files when
+// and the HTTP status, or saying that an HTML page came back (a static
+// server's fallback for a missing file); the example list falls back to the known files when
 // `scenes/index.json` is missing or malformed.
 // Cost: one fetch per call.
 import type { Example } from './toolbar';
@@ -18,6 +19,9 @@ export async function fetchText(url: string): Promise<{ ok: true; text: string }
   try {
     const response = await fetch(url, { cache: 'no-cache' });
     if (!response.ok) return { ok: false, message: `${url}: could not load (HTTP ${response.status} ${response.statusText})` };
+    if (/text\/html/i.test(response.headers.get('content-type') ?? '')) {
+      return { ok: false, message: `${url}: could not load (the server sent an HTML page, not a scene file; is the address right?)` };
+    }
     return { ok: true, text: await response.text() };
   } catch (err) {
     return { ok: false, message: `${url}: could not load (${err instanceof Error ? err.message : String(err)})` };
