@@ -7,7 +7,7 @@
 // temporary folders and measured with node:zlib at level 9; the frame-time
 // scene is generated here (nothing is read from public/). Never a pass/fail test.
 // Cost: two vite builds, one preview server, one Chromium for ~6 s.
-import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { execSync } from 'node:child_process';
@@ -19,6 +19,8 @@ import type { BenchReport } from './report';
 const root = resolve(import.meta.dirname, '..');
 const OBJECTS = 1000;
 const PORT = 4191;
+/** rAF intervals measured while playing. */
+const FRAMES = 240;
 
 interface Size {
   files: number;
@@ -74,6 +76,7 @@ renderer.setAnimationLoop(() => { mixer.update(clock.getDelta()); renderer.rende
 `;
 
 async function buildThree(dir: string): Promise<Size> {
+  mkdirSync(dir, { recursive: true });
   writeFileSync(join(dir, 'index.html'), '<!doctype html><canvas id="viewport"></canvas><script type="module" src="./main.js"></script>');
   writeFileSync(join(dir, 'main.js'), THREE_PAGE);
   const outDir = join(dir, 'dist');
@@ -135,20 +138,19 @@ async function frameTime(outDir: string): Promise<FrameTimes> {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
     await page.goto(`http://127.0.0.1:${PORT}/?scene=bench-1000.json`);
     await page.locator('body[data-ready=true]').waitFor({ timeout: 60_000 });
+    const name = await page.getByTestId('scene-name').textContent();
+    if (name !== `Bench ${OBJECTS}`) throw new Error(`the bench scene did not open (the page shows "${name}")`);
     const cdp = await page.context().newCDPSession(page);
     await cdp.send('Performance.enable');
     const task = async () => ((await cdp.send('Performance.getMetrics')).metrics.find((m) => m.name === 'TaskDuration')?.value ?? 0);
     await page.keyboard.press('\\');
     const t0 = await task();
-    const times: number[] = await page.evaluate(() => new Promise<number[]>((done) => {
-      const out: number[] = [];
-      const step = (t: number) => {
-        out.push(t);
-        if (out.length < 241) requestAnimationFrame(step);
-        else done(out);
-      };
+    // A string, not a function: tsx's name helpers do not exist in the page.
+    const times = (await page.evaluate(`new Promise((done) => {
+      const out = [];
+      const step = (t) => { out.push(t); if (out.length < ${FRAMES + 1}) requestAnimationFrame(step); else done(out); };
       requestAnimationFrame(step);
-    }));
+    })`)) as number[];
     const busy = (await task()) - t0;
     await page.keyboard.press('\\');
     const intervals = times.slice(1).map((t, i) => t - times[i]).sort((a, b) => a - b);
