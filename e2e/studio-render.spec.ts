@@ -7,7 +7,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { createEngine, parseScene } from '../src/scene';
 import {
-  canvasShot, decodePng, expect, openScene, pixelDifference, projectToPage, test, testScene, waitReady, type TestCamera,
+  canvasShot, decodePng, expect, expectCanvasChange, openScene, pixelDifference, projectToPage, test, testScene, waitReady, type TestCamera,
 } from './fixtures';
 
 const scenesDir = join(import.meta.dirname, '..', 'public', 'scenes');
@@ -75,3 +75,18 @@ for (const [file, frame] of [['robot.json', 30], ['shear.json', 40], ['mirror.js
     expect(pixelDifference(start, posed, 8), 'the check can tell frames apart').toBeGreaterThan(total * 0.002);
   });
 }
+
+test('the viewport survives a lost and restored WebGL context', async ({ page }) => {
+  await openScene(page, testScene());
+  const before = await canvasShot(page);
+  await page.evaluate(() => new Promise<void>((done) => {
+    const canvas = document.getElementById('viewport') as HTMLCanvasElement;
+    const ext = canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+    canvas.addEventListener('webglcontextlost', () => setTimeout(() => ext.restoreContext(), 50), { once: true });
+    canvas.addEventListener('webglcontextrestored', () => done(), { once: true });
+    ext.loseContext();
+  }));
+  await expect.poll(async () => (await canvasShot(page)).equals(before), { message: 'redrawn as before' }).toBe(true);
+  await page.keyboard.press(']');
+  await expectCanvasChange(page, before);
+});

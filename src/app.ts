@@ -9,7 +9,7 @@
 // FrameDesc build (O(panes)) and the renderer's work.
 import type { Mode } from './anim';
 import { createEngine, formatErrors, parseScene, serializeScene, type Scene } from './scene';
-import { Renderer, anyKey, clearKeys, createKeyState, setKey } from './render';
+import { Renderer, createKeyState, setKey } from './render';
 import { buildMeshes } from './ui/meshes';
 import { Autosaver, clearAutosave, readAutosave, type StorageLike } from './ui/autosave';
 import { CameraRig } from './ui/camerarig';
@@ -84,7 +84,8 @@ export class Studio {
   private width = 0;
   private height = 0;
   private readonly tickFn = (now: number) => this.tick(now);
-  private readonly keySink = (code: string) => void setKey(this.keyState, code, true);
+  private readonly keySink = (code: string, down: boolean) => void setKey(this.keyState, code, down);
+  private flying = false;
 
   constructor(root: HTMLElement, private readonly storage: StorageLike | null) {
     this.history = new History(500, () => this.syncHistory());
@@ -407,9 +408,9 @@ export class Studio {
       const f = this.clock.frameAt(now, e.fps, e.start, e.end);
       if (f !== e.frame) e.setFrame(f);
     }
-    if (this.fly.active() || anyKey(this.keyState)) {
-      clearKeys(this.keyState);
-      if (this.fly.apply(now, this.keySink)) this.rig.keys(this.keyState, dt);
+    if (this.fly.active() || this.flying) {
+      this.flying = this.fly.apply(now, this.keySink);
+      if (this.flying) this.rig.keys(this.keyState, dt);
     }
     if (e.update().length > 0) this.dirty = true;
     if (e.frame !== this.shownFrame) this.frameChanged();

@@ -20,8 +20,8 @@ export const SHIFT_DELAY_MS = 150;
 const INDEX = new Map(FLY_CODES.map((code, i) => [code, i]));
 const SHIFTS = [INDEX.get('ShiftLeft')!, INDEX.get('ShiftRight')!];
 
-/** Receives each fly key that counts as held. */
-export type KeySink = (code: string) => void;
+/** Receives each fly key's state. */
+export type KeySink = (code: string, down: boolean) => void;
 
 /** Which fly keys are held, and since when. */
 export class FlyKeys {
@@ -74,15 +74,17 @@ export class FlyKeys {
   }
 
   /**
-   * Reports each fly key held at `now` to `sink` (clear the receiving state
-   * first: ShiftLeft and ShiftRight may feed one field); returns whether any is.
+   * Reports every fly key's state at `now` to `sink` (so the receiver needs no
+   * clearing); ShiftLeft and ShiftRight both report "either Shift", since they
+   * mean the same (fly down) and may feed one field. Returns whether any is down.
    */
   apply(now: number, sink: KeySink): boolean {
     let any = false;
+    const shift = this.isEffective(SHIFTS[0], now) || this.isEffective(SHIFTS[1], now);
     for (let i = 0; i < FLY_CODES.length; i++) {
-      if (!this.isEffective(i, now)) continue;
-      sink(FLY_CODES[i]);
-      any = true;
+      const on = i === SHIFTS[0] || i === SHIFTS[1] ? shift : this.isEffective(i, now);
+      sink(FLY_CODES[i], on);
+      any ||= on;
     }
     return any;
   }

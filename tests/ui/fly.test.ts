@@ -3,7 +3,9 @@ import { FlyKeys, SHIFT_DELAY_MS } from '../../src/ui/fly';
 
 function held(keys: FlyKeys, now: number): string[] {
   const out: string[] = [];
-  keys.apply(now, (code) => out.push(code));
+  keys.apply(now, (code, down) => {
+    if (down) out.push(code);
+  });
   return out;
 }
 
@@ -38,7 +40,7 @@ describe('FlyKeys', () => {
     expect(held(keys, SHIFT_DELAY_MS + 100)).toEqual([]);
     keys.up('ShiftLeft');
     keys.down('ShiftLeft', 1000);
-    expect(held(keys, 1000 + SHIFT_DELAY_MS)).toEqual(['ShiftLeft']);
+    expect(held(keys, 1000 + SHIFT_DELAY_MS)).toEqual(['ShiftLeft', 'ShiftRight']); // either Shift, reported for both
   });
 
   it('clear() releases everything', () => {
