@@ -235,11 +235,6 @@ export class Studio {
     this.selectedIndex = s && i >= 0 && i < s.engine.size ? i : -1;
     this.outliner.setSelected(this.selectedIndex);
     this.draw.setSelected(this.selectedIndex);
-    const o = s && this.selectedIndex >= 0 ? s.scene.objects[this.selectedIndex] : null;
-    this.inspector.show(o && s ? {
-      name: o.name, mesh: o.mesh ?? '(group)', material: o.material ?? '(default)', parent: o.parent ?? '(none)',
-      mode: o.interpolation, sceneMode: s.scene.timeline.interpolation,
-    } : null);
     this.refreshSelection();
     this.dirty = true;
     this.autosaver.schedule();
@@ -450,10 +445,16 @@ export class Studio {
     document.body.dataset.ready = 'true';
   }
 
+  /** Markers, inspector facts and key state of the selection (after a selection change or an edit). */
   private refreshSelection(): void {
     const s = this.session;
     const i = this.selectedIndex;
     this.timeline.setKeys(s && i >= 0 ? s.engine.timelineOf(i).frames() : []);
+    const o = s && i >= 0 ? s.scene.objects[i] : null;
+    this.inspector.show(o && s ? {
+      name: o.name, mesh: o.mesh ?? '(group)', material: o.material ?? '(default)', parent: o.parent ?? '(none)',
+      mode: o.interpolation, sceneMode: s.scene.timeline.interpolation,
+    } : null);
     this.refreshKeyState();
   }
 

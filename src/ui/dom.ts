@@ -26,10 +26,15 @@ export function el<K extends keyof HTMLElementTagNameMap>(
   return node;
 }
 
-/** A `<button type=button>` with a label, an optional tooltip and a click handler. */
+/**
+ * A `<button type=button>` with a label, a tooltip and a click handler. A
+ * mouse click does not move the focus to it (Tab still does), so the keys keep
+ * going to the page: Space after clicking Play flies instead of pausing.
+ */
 export function button(label: string, title: string, onClick: () => void, options: ElOptions = {}): HTMLButtonElement {
   const b = el('button', { ...options, text: label, attrs: { type: 'button', title, ...(options.attrs ?? {}) } });
   b.addEventListener('click', onClick);
+  b.addEventListener('mousedown', (e) => e.preventDefault());
   return b;
 }
 

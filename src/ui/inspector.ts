@@ -11,7 +11,7 @@
 // input values, only when the matrix differs from the one shown.
 import { composeTransform, decomposeTransform, mat3FromQuat, quatFromMat3 } from '../math';
 import { MODES, type Mode } from '../anim/mode';
-import { el, setOptions } from './dom';
+import { button, el, setOptions } from './dom';
 import { eulerFromMat3, mat3FromEuler } from './euler';
 import { formatNumber, parseNumber } from './format';
 
@@ -68,8 +68,8 @@ export class Inspector {
       this.callbacks.onMode(v === '' ? null : (v as Mode));
     });
     const keyButtons = el('div', { class: 'row-buttons' }, [
-      buttonEl('Key (n)', 'Key the current pose at this frame', () => this.callbacks.onKey()),
-      buttonEl('Remove key (m)', 'Remove the key at this frame', () => this.callbacks.onUnkey()),
+      button('Key (n)', 'Key the current pose at this frame', () => this.callbacks.onKey()),
+      button('Remove key (m)', 'Remove the key at this frame', () => this.callbacks.onUnkey()),
     ]);
     this.body = el('div', { class: 'inspector-body' }, [
       this.title, this.facts, this.keyState, keyButtons,
@@ -215,12 +215,6 @@ export class Inspector {
 
 function fact(term: string, value: string): HTMLElement[] {
   return [el('dt', { text: term }), el('dd', { text: value })];
-}
-
-function buttonEl(label: string, title: string, onClick: () => void): HTMLButtonElement {
-  const b = el('button', { text: label, attrs: { type: 'button', title } });
-  b.addEventListener('click', onClick);
-  return b;
 }
 
 function sameMatrix(a: ArrayLike<number>, b: ArrayLike<number>): boolean {

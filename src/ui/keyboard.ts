@@ -3,8 +3,9 @@
 // Invariants: no binding fires while the focus is in a text field, select or
 // textarea (Escape there hands the focus back to the page); every handled
 // key has its default prevented (F3, F4, Ctrl+S and Ctrl+O never reach the
-// browser; Space never scrolls or presses a focused button); a window blur
-// releases the fly keys so none stick.
+// browser; Space never scrolls the page, though it still presses a button or
+// link that the keyboard focused); a window blur releases the fly keys so
+// none stick.
 // Cost: one table scan per key event.
 import { isTypingTarget } from './dom';
 import { FlyKeys } from './fly';
@@ -26,10 +27,15 @@ export function attachKeyboard(fly: FlyKeys, onAction: (action: Action) => void)
       return;
     }
     if (e.ctrlKey || e.metaKey || e.altKey) return;
+    if (e.code === 'Space' && isPressable(e.target)) return; // Space presses a focused button
     if (fly.down(e.code, performance.now())) e.preventDefault();
   });
   window.addEventListener('keyup', (e) => {
     fly.up(e.code);
   });
   window.addEventListener('blur', () => fly.clear());
+}
+
+function isPressable(target: EventTarget | null): boolean {
+  return target instanceof HTMLElement && (target.tagName === 'BUTTON' || target.tagName === 'A' || target.getAttribute('role') === 'treeitem');
 }

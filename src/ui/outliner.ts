@@ -38,6 +38,7 @@ export class Outliner {
       this.tree,
     ]);
     this.tree.addEventListener('click', (e) => this.pick(e.target));
+    this.tree.addEventListener('mousedown', (e) => e.preventDefault()); // a click selects; the keys stay with the page
     this.tree.addEventListener('keydown', (e) => this.onKey(e));
   }
 
