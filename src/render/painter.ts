@@ -121,6 +121,9 @@ function drawTranslucent(gl: WebGL2RenderingContext, gpu: Gpu, s: PaneScratch, p
   s.drawCalls += drawOverlay(gl, gpu.overlay, s.overlay, gpu.lines, gpu.points, gridFade(s.fade, s.eye));
 }
 
+/** The outline shader samples the mask at most this many device pixels away (its radius clamp). */
+const MAX_OUTLINE_SAMPLE = 3;
+
 /** Narrows the scissor to the NDC rectangle `ndc` inside the pane plus `pad` device pixels; false when it is empty. */
 function scissorTo(gl: WebGL2RenderingContext, rect: DeviceRect, ndc: Float64Array, pad: number): boolean {
   const x0 = Math.max(rect.scissorX, Math.floor(rect.x + ((ndc[0] + 1) / 2) * rect.width - pad));
@@ -135,7 +138,10 @@ function scissorTo(gl: WebGL2RenderingContext, rect: DeviceRect, ndc: Float64Arr
 function drawOutline(gl: WebGL2RenderingContext, gpu: Gpu, s: PaneScratch, pane: Pane, rect: DeviceRect, pixelRatio: number, canvas: HTMLCanvasElement): void {
   if (s.selection.pack(pane.items, gpu.meshes.catalog, s.cull, 'selected') === 0) return;
   // Only the selection's screen rectangle is masked and composited (a full-pane pass is costly in software).
-  if (!scissorTo(gl, rect, s.selection.screen, 4 * OUTLINE_RADIUS * pixelRatio)) return;
+  // The mask is cleared a little wider than the composite, since the composite samples up to
+  // MAX_OUTLINE_SAMPLE pixels around each pixel: stale mask there would leave streaks of old outlines.
+  const pad = 4 * OUTLINE_RADIUS * pixelRatio;
+  if (!scissorTo(gl, rect, s.selection.screen, pad + MAX_OUTLINE_SAMPLE + 1)) return;
   resizeOutlineTarget(gl, gpu.mask, canvas.width, canvas.height);
   gl.disable(gl.BLEND);
   beginMask(gl, gpu.mask);
@@ -145,6 +151,7 @@ function drawOutline(gl: WebGL2RenderingContext, gpu: Gpu, s: PaneScratch, pane:
   drawBatch(gl, gpu.meshes, s.selection, gpu.selectionStream, s);
   gl.enable(gl.BLEND);
   gl.bindVertexArray(gpu.emptyVao);
+  scissorTo(gl, rect, s.selection.screen, pad);
   compositeOutline(gl, gpu.mask, gpu.outline, pixelRatio);
   gl.bindVertexArray(null);
   gl.scissor(rect.scissorX, rect.scissorY, rect.scissorWidth, rect.scissorHeight);
