@@ -14,7 +14,7 @@ import { buildMeshes } from './ui/meshes';
 import { Autosaver, clearAutosave, readAutosave, type StorageLike } from './ui/autosave';
 import { CameraRig } from './ui/camerarig';
 import { DrawList, type OverlayProvider } from './ui/drawlist';
-import { keyPose, poseObject, removeKey, setFps, setObjectMode, setSceneMode, type Session } from './ui/edits';
+import { poseObject, setFps, setObjectMode, setSceneMode, type Session } from './ui/edits';
 import { DropZone, downloadText } from './ui/files';
 import { FlyKeys } from './ui/fly';
 import { sceneFileName } from './ui/format';
@@ -25,15 +25,15 @@ import { attachKeyboard } from './ui/keyboard';
 import type { Action } from './ui/keys';
 import { Layout } from './ui/layout';
 import { baseName, DEFAULT_SCENE, fetchText, listExamples } from './ui/loader';
-import { ManipulatorTool, type PaneView } from './ui/manipulator';
+import { ManipulatorTool } from './ui/manipulator';
 import { ErrorArea, StatusLine } from './ui/messages';
 import { Outliner } from './ui/outliner';
 import { PlayClock, clampFrame, wrapFrame } from './ui/playback';
-import { attachPointer } from './ui/pointer';
 import { TimelineStrip } from './ui/timeline';
 import { Toolbar } from './ui/toolbar';
 import { ViewBar } from './ui/viewbar';
 import { StudioActions } from './ui/actions';
+import { ViewportInput } from './ui/viewport';
 import { Viz } from './ui/viz';
 
 export type { OverlayProvider, OverlayContext, StudioPane } from './ui/drawlist';
@@ -69,7 +69,6 @@ export class Studio {
   private readonly keyState = createKeyState();
   private readonly autosaver: Autosaver;
   private readonly actions: StudioActions;
-  private readonly paneView = { view: new Float64Array(16), proj: new Float64Array(16), width: 1, height: 1 };
   private readonly listeners: (() => void)[] = [];
   private session: Session | null = null;
   private source = '';
@@ -120,7 +119,7 @@ export class Studio {
       if (e.key === 'Escape' && this.help.open) this.help.close();
     });
     window.addEventListener('pagehide', () => this.autosaver.flush());
-    this.attachViewport();
+    new ViewportInput(this.layout.canvas, this, this.draw, this.renderer);
     this.syncTools();
     this.syncHistory();
     this.viz = new Viz(this);
@@ -340,54 +339,6 @@ export class Studio {
     if (!s) return null;
     const selection = this.selectedIndex >= 0 ? s.engine.nameOf(this.selectedIndex) : null;
     return { scene: this.sceneText(), source: this.source, frame: Math.round(s.engine.frame), selection };
-  }
-
-  // ---- view ----
-
-  private attachViewport(): void {
-    const canvas = this.layout.canvas;
-    attachPointer(canvas, {
-      onPick: (x, y) => this.pick(x, y),
-      onPress: (x, y) => {
-        const s = this.session;
-        return !!s && this.tool.press(s.engine, this.selectedIndex, this.paneFor(x), this.localX(x), y);
-      },
-      onHandleDrag: (x, y) => {
-        const m = this.tool.move(this.paneFor(x), this.localX(x), y);
-        if (m && this.session && this.selectedIndex >= 0) this.session.engine.setPose(this.selectedIndex, m);
-      },
-      onHandleRelease: () => {
-        const s = this.session;
-        const r = s && this.tool.release(s.engine);
-        if (s && r) this.commit(poseObject(s, r.index, r.after, 'drag', { matrix: r.before, posed: r.posed }));
-      },
-      onOrbit: (dx, dy) => this.rig.drag(dx, dy),
-      onPan: (dx, dy) => this.rig.pan(dx, dy, this.height),
-      onZoom: (steps) => this.rig.zoom(steps),
-      onHover: (x, y) => {
-        const s = this.session;
-        if (s && this.selectedIndex >= 0 && this.tool.hover(s.engine, this.selectedIndex, this.paneFor(x), this.localX(x), y)) this.dirty = true;
-      },
-    });
-  }
-
-  /** The camera of the pane under x (all panes share the view camera; only the width differs). */
-  private paneFor(x: number): PaneView {
-    const pane = this.draw.frame.panes[this.draw.paneAt(x, this.width)];
-    const v = this.paneView;
-    v.width = pane.viewport.width;
-    v.height = pane.viewport.height;
-    this.rig.matrices(v.view, v.proj, v.width / Math.max(1, v.height));
-    return v;
-  }
-
-  private localX(x: number): number {
-    return x - this.draw.frame.panes[this.draw.paneAt(x, this.width)].viewport.x;
-  }
-
-  private pick(x: number, y: number): void {
-    const { item } = this.renderer.pick(this.draw.frame, x, y);
-    this.select(item >= 0 ? this.draw.objectOf[item] ?? -1 : -1);
   }
 
   // ---- frame loop ----
