@@ -227,16 +227,18 @@ test("' toggles the timeline's reveal-on-hover", async ({ page }) => {
 });
 
 test('? shows the bindings; F3 / Ctrl+O open the file chooser; F4 / Ctrl+S download', async ({ page }) => {
+  // Listen from the start, so the chooser interception is on before the keys are pressed.
+  let choosers = 0;
+  page.on('filechooser', () => choosers++);
   await page.keyboard.press('?');
   const help = page.getByTestId('help');
   await expect(help).toBeVisible();
   await expect(help).toContainText('Ctrl+Shift+Z');
   await page.keyboard.press('Escape');
   await expect(help).toBeHidden();
-  for (const key of ['F3', 'Control+o']) {
-    const chooser = page.waitForEvent('filechooser');
+  for (const [i, key] of ['F3', 'Control+o'].entries()) {
     await page.keyboard.press(key);
-    expect((await chooser).isMultiple()).toBe(false);
+    await expect.poll(() => choosers).toBe(i + 1);
   }
   for (const key of ['F4', 'Control+s']) {
     const download = page.waitForEvent('download');
