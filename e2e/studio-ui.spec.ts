@@ -108,3 +108,23 @@ test('the page at 1024x640', async ({ page }) => {
   await expect(page.getByTestId('status')).toBeHidden({ timeout: 8000 });
   await expect(page).toHaveScreenshot('studio-1024x640.png');
 });
+
+test('pressing the viewport or the timeline takes the focus out of a field', async ({ page }) => {
+  await selectObject(page, 'Box');
+  const tz = page.getByLabel('Translation z');
+  await tz.fill('1');
+  const canvas = (await page.locator('canvas#viewport').boundingBox())!;
+  await page.mouse.click(canvas.x + canvas.width - 30, canvas.y + canvas.height / 2);
+  await expect(tz).not.toBeFocused();
+  await expect(tz).toHaveValue('1'); // committed on blur
+  await page.keyboard.press(']');
+  await expect(page.getByTestId('current-frame')).toHaveText('1');
+  await tz.click();
+  await page.keyboard.press("'"); // typed into the field: the timeline stays unpinned
+  await expect(page.getByTestId('timeline')).toBeHidden();
+  await page.mouse.move(canvas.x + 100, canvas.y + canvas.height - 10);
+  const track = (await page.locator('.tl-track').boundingBox())!;
+  await page.mouse.click(track.x + track.width / 2, track.y + track.height / 2);
+  await expect(page.getByTestId('current-frame')).toHaveText('15');
+  await expect(tz).not.toBeFocused();
+});

@@ -5,8 +5,10 @@
 // top-left corner.
 // Invariants: a gesture is captured from press to release, so a drag that
 // leaves the canvas keeps going; the context menu never opens on the canvas;
-// at most one gesture runs at a time.
+// at most one gesture runs at a time; pressing the canvas takes the focus out
+// of any field (committing it), so the keys work on the viewport again.
 // Cost: O(1) per event.
+import { isTypingTarget } from './dom';
 
 /** What the viewport asks of the studio. */
 export interface PointerCallbacks {
@@ -23,6 +25,12 @@ export interface PointerCallbacks {
 
 type Gesture = 'none' | 'handle' | 'orbit' | 'pan';
 
+/** Blurs a focused field (preventDefault on pointerdown would otherwise keep the focus there). */
+export function releaseFocus(): void {
+  const active = document.activeElement;
+  if (active instanceof HTMLElement && isTypingTarget(active)) active.blur();
+}
+
 /** Attaches the gestures to `canvas`. */
 export function attachPointer(canvas: HTMLElement, cb: PointerCallbacks): void {
   let gesture: Gesture = 'none';
@@ -33,6 +41,7 @@ export function attachPointer(canvas: HTMLElement, cb: PointerCallbacks): void {
   };
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
   canvas.addEventListener('pointerdown', (e) => {
+    releaseFocus();
     if (gesture !== 'none') return;
     const [x, y] = local(e);
     if (e.button === 2 || (e.button === 0 && (e.ctrlKey || e.metaKey))) {

@@ -11,6 +11,7 @@
 // rebuilt only when the key list changes; setFrame touches two styles.
 import { el } from './dom';
 import { clampFrame } from './playback';
+import { releaseFocus } from './pointer';
 import { tickFrames, tickSteps } from './ticks';
 
 /** How close (px) to the bottom edge the pointer must come to reveal the strip. */
@@ -142,6 +143,7 @@ export class TimelineStrip {
   private listen(): void {
     this.track.addEventListener('pointerdown', (e) => {
       if (e.button !== 0) return;
+      releaseFocus();
       this.scrubbing = true;
       this.track.setPointerCapture(e.pointerId);
       this.scrubTo(e.clientX);
