@@ -220,6 +220,11 @@ export class Studio {
     if (s) this.goTo(wrapFrame(Math.round(s.engine.frame), delta, s.engine.start, s.engine.end));
   }
 
+  /** Stops playback if it runs. */
+  pause(): void {
+    if (this.clock.playing) this.togglePlay();
+  }
+
   togglePlay(): void {
     const s = this.session;
     if (!s) return;

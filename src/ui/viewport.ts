@@ -23,6 +23,8 @@ export interface ViewportHost {
   select(index: number): void;
   commit(edit: Edit | null): void;
   requestDraw(): void;
+  /** Stops playback (a drag poses the frame it started on). */
+  pause(): void;
 }
 
 /** Attaches the viewport gestures of `canvas` to the studio. */
@@ -38,7 +40,11 @@ export class ViewportInput {
     const h = host;
     attachPointer(canvas, {
       onPick: (x, y) => this.pick(x, y),
-      onPress: (x, y) => !!h.current && h.tool.press(h.current.engine, h.selected, this.paneFor(x), this.localX(x), y),
+      onPress: (x, y) => {
+        const grabbed = !!h.current && h.tool.press(h.current.engine, h.selected, this.paneFor(x), this.localX(x), y);
+        if (grabbed) h.pause();
+        return grabbed;
+      },
       onHandleDrag: (x, y) => {
         const m = h.tool.move(this.paneFor(x), this.localX(x), y);
         if (m && h.current && h.selected >= 0) h.current.engine.setPose(h.selected, m);
