@@ -1,51 +1,47 @@
-// The studio's composition root: owns the session (scene + engine), the
-// selection, the undo history and the view state, wires the widgets (ui),
-// the engine (anim, scene) and the renderer (render), and runs the frame loop.
-// Invariants: every edit of the scene goes through `commit`, so it is undoable
-// and autosaved; a failed load never touches the current session; the frame
-// loop draws only when something changed (engine output, camera, size, pane
+// The studio's composition root: builds the widgets, the session store, the
+// file code and the renderer, wires them together and runs the frame loop.
+// State lives in ui/session/store.ts; what keys and buttons do lives in
+// ui/actions/; this file only connects parts and draws.
+// Invariants: every scene change reaches the widgets through the store's
+// `changed` signal (one path for load, edit, undo and redo); the frame loop
+// draws only when something changed (engine output, camera, size, pane
 // layout, overlays asking for it) and allocates nothing in steady state.
 // Cost per frame: engine.update() (O(changed nodes)) plus, when drawing, one
 // FrameDesc build (O(panes)) and the renderer's work.
 import type { Mode } from './anim';
-import { createEngine, formatErrors, parseScene, serializeScene, type Scene } from './scene';
 import { Renderer, createKeyState, setKey } from './render';
-import { buildMeshes } from './ui/meshes';
-import { Autosaver, clearAutosave, readAutosave, type StorageLike } from './ui/autosave';
-import { CameraRig } from './ui/camerarig';
-import { DrawList, type OverlayProvider } from './ui/drawlist';
-import { poseObject, setFps, setObjectMode, setSceneMode, type Session } from './ui/edits';
-import { DropZone, downloadText } from './ui/files';
-import { FlyKeys } from './ui/fly';
-import { sceneFileName } from './ui/format';
-import { HelpOverlay } from './ui/help';
-import { History, type Edit } from './ui/history';
-import { Inspector } from './ui/inspector';
-import { attachKeyboard } from './ui/keyboard';
-import type { Action } from './ui/keys';
-import { Layout } from './ui/layout';
-import { baseName, DEFAULT_SCENE, fetchText, listExamples } from './ui/loader';
-import { ManipulatorTool } from './ui/manipulator';
-import { ErrorArea, StatusLine } from './ui/messages';
-import { Outliner } from './ui/outliner';
-import { PlayClock, clampFrame, wrapFrame } from './ui/playback';
-import { TimelineStrip } from './ui/timeline';
-import { Toolbar } from './ui/toolbar';
-import { ViewBar } from './ui/viewbar';
-import { StudioActions } from './ui/actions';
-import { ViewportInput } from './ui/viewport';
-import { Viz } from './ui/viz';
+import { runAction } from './ui/actions/actions';
+import type { ActionHost } from './ui/actions/host';
+import { DropZone } from './ui/files/files';
+import { baseName, DEFAULT_SCENE, listExamples } from './ui/files/loader';
+import { SceneFiles } from './ui/files/open';
+import { FlyKeys } from './ui/input/fly';
+import { attachKeyboard } from './ui/input/keyboard';
+import type { Action } from './ui/input/keys';
+import { HelpOverlay } from './ui/panels/help';
+import { Inspector } from './ui/panels/inspector/inspector';
+import { Layout } from './ui/panels/layout';
+import { ErrorArea, StatusLine } from './ui/panels/messages';
+import { Outliner } from './ui/panels/outliner';
+import { TimelineStrip } from './ui/panels/timeline/timeline';
+import { Toolbar } from './ui/panels/toolbar';
+import { Autosaver, clearAutosave, readAutosave, type StorageLike } from './ui/session/autosave';
+import { poseObject, setFps, setObjectMode, setSceneMode } from './ui/session/edits';
+import { PlayClock, clampFrame, wrapFrame } from './ui/session/playback';
+import { SessionStore, type SceneChange } from './ui/session/store';
+import { CameraRig } from './ui/viewport/camerarig';
+import { DrawList, type OverlayProvider } from './ui/viewport/drawlist';
+import { ManipulatorTool } from './ui/viewport/manipulator';
+import { buildMeshes } from './ui/viewport/meshes';
+import { ViewBar } from './ui/viewport/viewbar';
+import { ViewportInput } from './ui/viewport/viewport';
+import { Viz } from './ui/viz/viz';
 
-export type { OverlayProvider, OverlayContext, StudioPane } from './ui/drawlist';
-
-/** Options for loading scene text into the studio. */
-interface LoadOptions {
-  frame?: number;
-  selection?: string | null;
-}
+export type { OverlayProvider, OverlayContext, StudioPane } from './ui/viewport/drawlist';
 
 /** The studio page. */
-export class Studio {
+export class Studio implements ActionHost {
+  readonly store = new SessionStore();
   readonly toolbar: Toolbar;
   readonly layout: Layout;
   readonly timeline: TimelineStrip;
@@ -55,26 +51,20 @@ export class Studio {
   readonly errors = new ErrorArea();
   readonly status = new StatusLine();
   readonly help = new HelpOverlay();
-  readonly history: History;
   readonly rig = new CameraRig();
   readonly tool = new ManipulatorTool();
   readonly clock = new PlayClock();
+  readonly files: SceneFiles;
+  readonly view = { grid: true };
   /** Extra drawing (ghosts, motion paths) contributed to each redrawn frame. */
   readonly overlays: OverlayProvider[] = [];
-  /** Issue 5's views: ghosts, motion path, compare view, speed plot (src/ui/viz.ts). */
+  /** Issue 5's views: ghosts, motion path, compare view, speed plot (src/ui/viz). */
   readonly viz: Viz;
   private readonly renderer: Renderer;
   private readonly draw = new DrawList();
   private readonly fly = new FlyKeys();
   private readonly keyState = createKeyState();
   private readonly autosaver: Autosaver;
-  private readonly actions: StudioActions;
-  private readonly listeners: (() => void)[] = [];
-  private session: Session | null = null;
-  private source = '';
-  private text: string | null = null;
-  private selectedIndex = -1;
-  private gridOn = true;
   private dirty = true;
   private stamp = 0;
   private shownFrame = Number.NaN;
@@ -87,26 +77,29 @@ export class Studio {
   private flying = false;
 
   constructor(root: HTMLElement, private readonly storage: StorageLike | null) {
-    this.history = new History(500, () => this.syncHistory());
-    this.actions = new StudioActions(this);
-    const act = (a: Action) => this.actions.run(a);
+    const act = (a: Action) => runAction(this, a);
+    const store = this.store;
+    const editSelected = <T>(f: (i: number, v: T) => ReturnType<typeof setObjectMode>) => (v: T) => {
+      if (store.session && store.selected >= 0) store.commit(f(store.selected, v));
+    };
+    this.files = new SceneFiles(store, { error: (l) => this.errors.show(l), status: (m, ms) => this.status.show(m, ms) });
     this.toolbar = new Toolbar({
       onAction: act,
-      onFile: (f) => void this.openFile(f),
-      onExample: (url) => void this.openUrl(url),
-      onMode: (m) => this.commit(this.session && setSceneMode(this.session, m)),
-      onFps: (fps) => this.commit(this.session && setFps(this.session, fps)),
+      onFile: (f) => void this.files.openFile(f),
+      onExample: (url) => void this.files.openUrl(url),
+      onMode: (m) => store.commit(store.session && setSceneMode(store.session, m)),
+      onFps: (fps) => store.commit(store.session && setFps(store.session, fps)),
     });
     this.timeline = new TimelineStrip({ onScrub: (f) => this.goTo(f) });
-    this.outliner = new Outliner({ onSelect: (i) => this.select(i) });
+    this.outliner = new Outliner({ onSelect: (i) => store.select(i) });
     this.inspector = new Inspector({
-      onMatrix: (m) => this.commit(this.session && this.selectedIndex >= 0 ? poseObject(this.session, this.selectedIndex, m) : null),
-      onMode: (m) => this.commit(this.session && this.selectedIndex >= 0 ? setObjectMode(this.session, this.selectedIndex, m) : null),
+      onMatrix: editSelected((i, m: ArrayLike<number>) => poseObject(store.session!, i, m)),
+      onMode: editSelected((i, m: Mode | null) => setObjectMode(store.session!, i, m)),
       onKey: () => act('key'),
       onUnkey: () => act('unkey'),
     });
     this.viewBar = new ViewBar(act);
-    const drop = new DropZone(document.body, (f) => void this.openFile(f));
+    const drop = new DropZone(document.body, (f) => void this.files.openFile(f));
     this.layout = new Layout(root, {
       toolbar: this.toolbar.element, outliner: this.outliner.element, inspector: this.inspector.element,
       viewbar: this.viewBar.element, timeline: this.timeline.element, errors: this.errors.element,
@@ -120,6 +113,9 @@ export class Studio {
     });
     window.addEventListener('pagehide', () => this.autosaver.flush());
     new ViewportInput(this.layout.canvas, this, this.draw, this.renderer);
+    store.changed.subscribe((c) => this.sceneChanged(c));
+    store.selection.subscribe(() => this.selectionChanged());
+    store.historyChanged.subscribe(() => this.syncHistory());
     this.syncTools();
     this.syncHistory();
     this.viz = new Viz(this);
@@ -131,35 +127,17 @@ export class Studio {
     const url = new URLSearchParams(search).get('scene');
     const saved = url ? null : readAutosave(this.storage);
     let error: string[] | null = null;
-    if (url) error = await this.loadUrl(url);
-    else if (saved && this.loadText(saved.scene, saved.source, { frame: saved.frame, selection: saved.selection }) === null) {
+    if (url) error = await this.files.loadUrl(url);
+    else if (saved && this.files.loadText(saved.scene, saved.source, { frame: saved.frame, selection: saved.selection }) === null) {
       this.status.show(`Restored your autosaved session (${baseName(saved.source)}); Examples… opens a fresh scene.`, 6000);
     }
-    if (!this.session) {
+    if (!this.store.session) {
       if (saved) clearAutosave(this.storage);
-      const fallback = await this.loadUrl(DEFAULT_SCENE);
+      const fallback = await this.files.loadUrl(DEFAULT_SCENE);
       error ??= fallback;
     }
     if (error) this.errors.show(error);
     requestAnimationFrame(this.tickFn);
-  }
-
-  // ---- state the actions and plug-ins read ----
-
-  get scene(): Scene | null {
-    return this.session?.scene ?? null;
-  }
-
-  get current(): Session | null {
-    return this.session;
-  }
-
-  get selected(): number {
-    return this.selectedIndex;
-  }
-
-  get grid(): boolean {
-    return this.gridOn;
   }
 
   /** Asks the frame loop to redraw (an overlay or a pane changed). */
@@ -167,47 +145,17 @@ export class Studio {
     this.dirty = true;
   }
 
-  /** Called after every scene load, edit, undo and redo (issue 5's panels refresh here). */
-  onSceneChange(listener: () => void): void {
-    this.listeners.push(listener);
-  }
-
   /** Sets the pane layout: one pane per entry (null: the live scene; a Mode: that interpolation). */
   setPaneModes(modes: readonly (Mode | null)[]): void {
     this.draw.layout(modes);
-    this.draw.setSelected(this.selectedIndex);
+    this.draw.setSelected(this.store.selected);
     this.layout.setPanes(modes);
     this.dirty = true;
   }
 
-  // ---- edits ----
-
-  /** Records an edit that was just applied (null: nothing changed) and refreshes everything it touches. */
-  commit(edit: Edit | null): void {
-    if (!edit) return;
-    this.history.record(edit);
-    this.edited();
-  }
-
-  /** After any change of the scene: autosave, markers, inspector, toolbar. */
-  edited(): void {
-    this.text = null;
-    this.stamp++;
-    this.dirty = true;
-    this.refreshSelection();
-    const s = this.session;
-    if (s) {
-      this.toolbar.setMode(s.scene.timeline.interpolation);
-      this.toolbar.setFps(s.scene.timeline.fps);
-      if (this.clock.playing) this.clock.start(performance.now(), Math.round(s.engine.frame));
-    }
-    this.autosaver.schedule();
-    for (const l of this.listeners) l();
-  }
-
   /** Moves to an integer frame (clamped), re-anchoring playback. */
   goTo(frame: number): void {
-    const s = this.session;
+    const s = this.store.session;
     if (!s) return;
     const f = clampFrame(frame, s.engine.start, s.engine.end);
     s.engine.setFrame(f);
@@ -216,7 +164,7 @@ export class Studio {
 
   /** Steps the frame by delta with wrap-around. */
   step(delta: number): void {
-    const s = this.session;
+    const s = this.store.session;
     if (s) this.goTo(wrapFrame(Math.round(s.engine.frame), delta, s.engine.start, s.engine.end));
   }
 
@@ -226,89 +174,48 @@ export class Studio {
   }
 
   togglePlay(): void {
-    const s = this.session;
+    const s = this.store.session;
     if (!s) return;
     if (this.clock.playing) this.clock.stop();
     else this.clock.start(performance.now(), Math.round(s.engine.frame));
     this.toolbar.setPlaying(this.clock.playing);
   }
 
-  /** Selects object i (-1: nothing). */
-  select(i: number): void {
-    const s = this.session;
-    this.selectedIndex = s && i >= 0 && i < s.engine.size ? i : -1;
-    this.outliner.setSelected(this.selectedIndex);
-    this.draw.setSelected(this.selectedIndex);
-    this.refreshSelection();
-    this.dirty = true;
-    this.autosaver.schedule();
-  }
-
-  setGrid(on: boolean): void {
-    this.gridOn = on;
-    this.syncTools();
-  }
-
   /** Refreshes the tool bar buttons and the manipulator after a tool change. */
   syncTools(): void {
     this.viewBar.setManipulator(this.tool.kind);
     this.viewBar.setParentSpace(this.tool.space === 'parent');
-    this.viewBar.setGrid(this.gridOn);
+    this.viewBar.setGrid(this.view.grid);
     this.viewBar.setNav(this.rig.navMode);
     this.viewBar.setCamera(this.rig.cameraName);
     this.dirty = true;
   }
 
-  // ---- files ----
+  chooseFile(): void {
+    this.toolbar.chooseFile();
+  }
 
-  /** Downloads the scene as `<name>.json`. */
   save(): void {
-    const s = this.session;
-    if (!s) return;
-    const name = sceneFileName(s.scene.name);
-    downloadText(name, this.sceneText());
-    this.status.show(`Saved ${name}`);
+    this.files.save();
   }
 
-  async openFile(file: File): Promise<void> {
-    let text: string;
-    try {
-      text = await file.text();
-    } catch (err) {
-      this.errors.show(`${file.name}: could not read the file (${err instanceof Error ? err.message : String(err)})`);
-      return;
-    }
-    this.report(this.loadText(text, file.name));
+  // ---- reacting to the store ----
+
+  private sceneChanged(change: SceneChange): void {
+    const s = this.store.session!;
+    if (change.kind === 'load') this.installed();
+    this.stamp++;
+    this.dirty = true;
+    this.refreshSelection();
+    this.toolbar.setMode(s.scene.timeline.interpolation);
+    this.toolbar.setFps(s.scene.timeline.fps);
+    if (this.clock.playing) this.clock.start(performance.now(), Math.round(s.engine.frame));
+    this.autosaver.schedule();
   }
 
-  async openUrl(url: string): Promise<void> {
-    this.report(await this.loadUrl(url));
-  }
-
-  private report(errors: string[] | null): void {
-    if (errors) this.errors.show(errors);
-    else this.status.show(`Opened ${baseName(this.source)}`);
-  }
-
-  private async loadUrl(url: string): Promise<string[] | null> {
-    const r = await fetchText(url);
-    return r.ok ? this.loadText(r.text, url) : [r.message];
-  }
-
-  /** Validates and installs scene text; returns the error lines, or null on success. */
-  loadText(text: string, source: string, options: LoadOptions = {}): string[] | null {
-    const name = baseName(source);
-    const r = parseScene(text, name);
-    if (!r.ok) return formatErrors(name, r.errors);
-    this.install(r.scene, source, options);
-    return null;
-  }
-
-  private install(scene: Scene, source: string, options: LoadOptions): void {
-    const engine = createEngine(scene);
-    this.session = { scene, engine };
-    this.source = source;
-    this.text = null;
+  /** A new scene: everything that depends on the scene's structure. */
+  private installed(): void {
+    const { scene, engine } = this.store.session!;
     this.tool.cancel();
     this.clock.stop();
     this.toolbar.setPlaying(false);
@@ -324,26 +231,23 @@ export class Studio {
     this.outliner.setTitle(scene.name);
     document.title = `${scene.name} — Inbetween`;
     this.errors.clear();
-    this.history.clear();
-    const frame = options.frame;
-    engine.setFrame(frame !== undefined && Number.isFinite(frame) ? clampFrame(frame, t.start, t.end) : t.start);
-    engine.update();
     this.shownFrame = Number.NaN;
-    this.select(options.selection ? engine.indexOf(options.selection) : -1);
     this.syncTools();
-    this.edited();
   }
 
-  private sceneText(): string {
-    if (this.text === null && this.session) this.text = serializeScene(this.session.scene);
-    return this.text ?? '';
+  private selectionChanged(): void {
+    const i = this.store.selected;
+    this.outliner.setSelected(i);
+    this.draw.setSelected(i);
+    this.refreshSelection();
+    this.dirty = true;
+    this.autosaver.schedule();
   }
 
   private snapshot() {
-    const s = this.session;
+    const s = this.store.session;
     if (!s) return null;
-    const selection = this.selectedIndex >= 0 ? s.engine.nameOf(this.selectedIndex) : null;
-    return { scene: this.sceneText(), source: this.source, frame: Math.round(s.engine.frame), selection };
+    return { scene: this.files.sceneText(), source: this.store.source, frame: Math.round(s.engine.frame), selection: this.store.selectedName };
   }
 
   // ---- frame loop ----
@@ -352,7 +256,7 @@ export class Studio {
     requestAnimationFrame(this.tickFn);
     const dt = Math.min(0.1, Math.max(0, (now - this.lastTime) / 1000));
     this.lastTime = now;
-    const s = this.session;
+    const s = this.store.session;
     if (!s) return;
     const e = s.engine;
     if (this.clock.playing) {
@@ -376,12 +280,12 @@ export class Studio {
       this.height = canvas.clientHeight;
       this.dirty = true;
     }
-    if (this.selectedIndex >= 0) this.inspector.setMatrix(e.local(this.selectedIndex));
+    if (this.store.selected >= 0) this.inspector.setMatrix(e.local(this.store.selected));
     if (this.dirty) this.redraw();
   }
 
   private frameChanged(): void {
-    const e = this.session!.engine;
+    const e = this.store.session!.engine;
     this.shownFrame = e.frame;
     this.stamp++;
     this.dirty = true;
@@ -393,9 +297,10 @@ export class Studio {
   }
 
   private redraw(): void {
-    const s = this.session!;
-    const manip = this.selectedIndex >= 0 ? this.tool.describe(s.engine, this.selectedIndex) : null;
-    const frame = this.draw.build(this.width, this.height, this.stamp, this.gridOn, this.rig.matricesFn, manip, this.overlays, this.selectedIndex);
+    const s = this.store.session!;
+    const sel = this.store.selected;
+    const manip = sel >= 0 ? this.tool.describe(s.engine, sel) : null;
+    const frame = this.draw.build(this.width, this.height, this.stamp, this.view.grid, this.rig.matricesFn, manip, this.overlays, sel);
     this.renderer.render(frame);
     this.dirty = false;
     document.body.dataset.ready = 'true';
@@ -403,8 +308,8 @@ export class Studio {
 
   /** Markers, inspector facts and key state of the selection (after a selection change or an edit). */
   private refreshSelection(): void {
-    const s = this.session;
-    const i = this.selectedIndex;
+    const s = this.store.session;
+    const i = this.store.selected;
     this.timeline.setKeys(s && i >= 0 ? s.engine.timelineOf(i).frames() : []);
     const o = s && i >= 0 ? s.scene.objects[i] : null;
     this.inspector.show(o && s ? {
@@ -415,8 +320,8 @@ export class Studio {
   }
 
   private refreshKeyState(): void {
-    const s = this.session;
-    const i = this.selectedIndex;
+    const s = this.store.session;
+    const i = this.store.selected;
     if (!s || i < 0) return;
     const t = s.engine.timelineOf(i);
     const f = Math.round(s.engine.frame);
@@ -424,7 +329,7 @@ export class Studio {
   }
 
   private syncHistory(): void {
-    const h = this.history;
+    const h = this.store.history;
     this.toolbar?.setHistory(h.canUndo, h.canRedo, h.undoLabel, h.redoLabel);
   }
 }

@@ -1,5 +1,7 @@
-// Layering check: src/math, src/anim and src/scene must run in Node, so they
-// import nothing from src/render or src/ui and touch no DOM or WebGL global.
+// Layering checks: src/math, src/anim and src/scene must run in Node, so they
+// import nothing from src/render or src/ui and touch no DOM or WebGL global;
+// the folders of src/ui import only the folders below them (ui/session has no
+// DOM either); and no module anywhere in src is part of an import cycle.
 import { describe, expect, it } from 'vitest';
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative } from 'node:path';
@@ -51,5 +53,89 @@ describe('layering', () => {
   }
   it('checks some files once the layers exist', () => {
     expect(sourceFiles(join(root, 'src')).length).toBeGreaterThan(0);
+  });
+});
+
+/** The folders of src/ui and the ui folders each may import (besides math, anim, scene, render). */
+const uiLayers: Record<string, string[]> = {
+  widgets: ['widgets'],
+  session: ['session'],
+  input: ['input', 'widgets'],
+  files: ['files', 'session', 'widgets'],
+  panels: ['panels', 'input', 'session', 'widgets'],
+  viewport: ['viewport', 'input', 'session', 'widgets'],
+  viz: ['viz', 'viewport', 'session', 'widgets'],
+  actions: ['actions', 'files', 'input', 'panels', 'session', 'viewport', 'viz', 'widgets'],
+};
+
+/** Relative import specifiers of a file (static, re-exports and dynamic imports). */
+function importsOf(file: string): string[] {
+  const code = stripComments(readFileSync(file, 'utf8'));
+  const out: string[] = [];
+  for (const match of code.matchAll(/(?:import|export)[^'"]*?from\s*['"]([^'"]+)['"]|import\(\s*['"]([^'"]+)['"]\s*\)|^import\s+['"]([^'"]+)['"]/gm)) {
+    const spec = match[1] ?? match[2] ?? match[3];
+    if (spec.startsWith('.')) out.push(spec);
+  }
+  return out;
+}
+
+/** The .ts file an import specifier names, or null (CSS and other assets). */
+function resolveImport(from: string, spec: string): string | null {
+  const base = join(from, '..', spec);
+  for (const candidate of [base, `${base}.ts`, join(base, 'index.ts')]) {
+    try {
+      if (statSync(candidate).isFile() && candidate.endsWith('.ts')) return candidate;
+    } catch { /* try the next form */ }
+  }
+  return null;
+}
+
+describe('ui folders', () => {
+  const uiRoot = join(root, 'src', 'ui');
+  const files = sourceFiles(uiRoot);
+  it('every ui file sits in a known folder', () => {
+    for (const file of files) expect(Object.keys(uiLayers), relative(root, file)).toContain(relative(uiRoot, file).split(/[\\/]/)[0]);
+  });
+  for (const file of files) {
+    const folder = relative(uiRoot, file).split(/[\\/]/)[0];
+    const allowed = uiLayers[folder] ?? [];
+    const name = relative(root, file);
+    it(`${name} imports only ui/${allowed.join(', ui/')}`, () => {
+      for (const spec of importsOf(file)) {
+        const target = relative(join(root, 'src'), join(file, '..', spec)).split(/[\\/]/);
+        expect(target[0], `${name} imports ${spec}`).not.toBe('app');
+        if (target[0] === 'ui') expect(allowed, `${name} imports ${spec}`).toContain(target[1]);
+      }
+      if (folder === 'session') expect(stripComments(readFileSync(file, 'utf8')), `${name} touches the DOM`).not.toMatch(domGlobals);
+    });
+  }
+  it('panels do not import one another', () => {
+    for (const file of files.filter((f) => relative(uiRoot, f).startsWith('panels'))) {
+      const own = relative(join(uiRoot, 'panels'), file).split(/[\\/]/);
+      for (const spec of importsOf(file)) {
+        const target = relative(join(uiRoot, 'panels'), join(file, '..', spec)).split(/[\\/]/);
+        if (target[0].startsWith('..') || target.length === 1) continue; // outside panels, or a shared panels/*.ts
+        expect(target[0], `${relative(root, file)} imports ${spec}`).toBe(own.length > 1 ? own[0] : target[0]);
+      }
+    }
+  });
+});
+
+describe('import graph', () => {
+  it('has no cycle anywhere in src', () => {
+    const files = sourceFiles(join(root, 'src'));
+    const edges = new Map(files.map((f) => [f, importsOf(f).map((s) => resolveImport(f, s)).filter((t): t is string => t !== null)]));
+    const state = new Map<string, 'open' | 'done'>();
+    const cycles: string[] = [];
+    const visit = (f: string, path: string[]): void => {
+      state.set(f, 'open');
+      for (const t of edges.get(f) ?? []) {
+        if (state.get(t) === 'open') cycles.push([...path, f, t].slice([...path, f].indexOf(t)).map((p) => relative(root, p)).join(' -> '));
+        else if (!state.has(t)) visit(t, [...path, f]);
+      }
+      state.set(f, 'done');
+    };
+    for (const f of files) if (!state.has(f)) visit(f, []);
+    expect(cycles).toEqual([]);
   });
 });

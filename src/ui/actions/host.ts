@@ -1,0 +1,45 @@
+// What the action handlers may touch in the studio, as narrow interfaces, so
+// the handlers depend on parts and never on the composition root (no import
+// cycle with src/app.ts). src/app.ts's Studio implements ActionHost.
+// Invariants: types only.
+import type { SessionStore } from '../session/store';
+import type { CameraRig } from '../viewport/camerarig';
+import type { ManipulatorTool } from '../viewport/manipulator';
+import type { VizFeature } from '../viz/viz';
+
+/** The transient message line. */
+export interface StatusSink {
+  show(message: string, ms?: number): void;
+}
+
+/** Frame navigation and playback. */
+export interface FrameControl {
+  /** Steps by delta with wrap-around. */
+  step(delta: number): void;
+  /** Goes to an integer frame (clamped). */
+  goTo(frame: number): void;
+  togglePlay(): void;
+}
+
+/** Everything the action handlers use. */
+export interface ActionHost extends FrameControl {
+  readonly store: SessionStore;
+  readonly tool: ManipulatorTool;
+  readonly rig: CameraRig;
+  readonly status: StatusSink;
+  readonly help: { readonly open: boolean; toggle(): void };
+  readonly timeline: { readonly pinned: boolean; setPinned(pinned: boolean): void };
+  readonly viz: { toggle(feature: VizFeature): void };
+  readonly view: ViewControl;
+  /** Refreshes the tool buttons and the manipulator after a tool change. */
+  syncTools(): void;
+  /** Opens the file chooser. */
+  chooseFile(): void;
+  /** Downloads the scene file. */
+  save(): void;
+}
+
+/** View framing and the grid. */
+export interface ViewControl {
+  grid: boolean;
+}
