@@ -114,7 +114,8 @@ test('a reload restores the autosave (scene, frame, selection); the examples men
   await selectObject(page, 'Box');
   for (let i = 0; i < 7; i++) await page.keyboard.press(']');
   await page.keyboard.press('n');
-  await expect.poll(() => page.evaluate(() => localStorage.getItem('inbetween.autosave.v1.state'))).toContain('"frame":7');
+  await expect(page.locator('[data-testid=keyframe-marker][data-frame="7"]')).toBeAttached();
+  await expect(page.getByTestId('autosave-state')).toHaveAttribute('data-state', 'saved');
   await page.reload();
   await waitReady(page);
   await expect(page.getByTestId('scene-name')).toHaveText('Session');
@@ -127,7 +128,7 @@ test('a reload restores the autosave (scene, frame, selection); the examples men
   await expect(examples.locator('option')).toHaveCount(7);
   await examples.selectOption({ label: 'Solar system' });
   await expect(page.getByTestId('scene-name')).toHaveText('Solar system');
-  await expect.poll(() => page.evaluate(() => localStorage.getItem('inbetween.autosave.v1'))).toContain('"Solar system"');
+  await expect(page.getByTestId('autosave-state')).toHaveAttribute('data-state', 'saved');
   await page.reload();
   await waitReady(page);
   await expect(page.getByTestId('scene-name')).toHaveText('Solar system');

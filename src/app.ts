@@ -13,7 +13,7 @@ import { Renderer, createKeyState, setKey } from './render';
 import { runAction } from './ui/actions/actions';
 import type { ActionHost } from './ui/actions/host';
 import { DropZone } from './ui/files/files';
-import { baseName, DEFAULT_SCENE, listExamples } from './ui/files/loader';
+import { DEFAULT_SCENE, listExamples } from './ui/files/loader';
 import { SceneFiles } from './ui/files/open';
 import { FlyKeys } from './ui/input/fly';
 import { attachKeyboard } from './ui/input/keyboard';
@@ -25,10 +25,11 @@ import { ErrorArea, StatusLine } from './ui/panels/messages';
 import { Outliner } from './ui/panels/outliner';
 import { TimelineStrip } from './ui/panels/timeline/timeline';
 import { Toolbar } from './ui/panels/toolbar';
-import { Autosaver, clearAutosave, readAutosave, type StorageLike } from './ui/session/autosave';
+import { AutosaveView } from './ui/panels/autosave';
 import { poseObject, setFps, setObjectMode, setSceneMode } from './ui/session/edits';
 import { PlayClock, clampFrame, wrapFrame } from './ui/session/playback';
 import { SessionStore, type SceneChange } from './ui/session/store';
+import { WorkKeeper } from './ui/storage/keeper';
 import { CameraRig } from './ui/viewport/camerarig';
 import { DrawList, type OverlayProvider } from './ui/viewport/drawlist';
 import { ManipulatorTool } from './ui/viewport/manipulator';
@@ -64,7 +65,8 @@ export class Studio implements ActionHost {
   private readonly draw = new DrawList();
   private readonly fly = new FlyKeys();
   private readonly keyState = createKeyState();
-  private readonly autosaver: Autosaver;
+  private readonly autosaveView: AutosaveView;
+  private keeper: WorkKeeper | null = null;
   private dirty = true;
   private stamp = 0;
   private shownFrame = Number.NaN;
@@ -76,7 +78,7 @@ export class Studio implements ActionHost {
   private readonly keySink = (code: string, down: boolean) => void setKey(this.keyState, code, down);
   private flying = false;
 
-  constructor(root: HTMLElement, private readonly storage: StorageLike | null) {
+  constructor(root: HTMLElement) {
     const act = (a: Action) => runAction(this, a);
     const store = this.store;
     const editSelected = <T>(f: (i: number, v: T) => ReturnType<typeof setObjectMode>) => (v: T) => {
@@ -106,12 +108,13 @@ export class Studio implements ActionHost {
       status: this.status.element, help: this.help.element, drop: drop.element,
     });
     this.renderer = new Renderer(this.layout.canvas, { onContextRestored: () => this.requestDraw() });
-    this.autosaver = new Autosaver(storage, () => this.snapshot(), (m) => this.status.show(m));
+    this.autosaveView = new AutosaveView(() => this.save());
+    this.toolbar.fileSlot.append(this.autosaveView.indicator);
+    this.layout.stage.append(this.autosaveView.warning);
     attachKeyboard(this.fly, act);
     window.addEventListener('keydown', (e) => {
       if (e.key === 'Escape' && this.help.open) this.help.close();
     });
-    window.addEventListener('pagehide', () => this.autosaver.flush());
     new ViewportInput(this.layout.canvas, this, this.draw, this.renderer);
     store.changed.subscribe((c) => this.sceneChanged(c));
     store.selection.subscribe(() => this.selectionChanged());
@@ -121,22 +124,24 @@ export class Studio implements ActionHost {
     this.viz = new Viz(this);
   }
 
-  /** Opens the start scene (`?scene=`, else the autosave, else the default example) and starts the loop. */
+  /** Opens the start scene (`?scene=`, else this tab's autosave, else the default example) and starts the loop. */
   async start(search: string): Promise<void> {
     void listExamples().then((list) => this.toolbar.setExamples(list));
+    this.keeper = await WorkKeeper.open(this.store, (st) => this.autosaveView.show(st));
     const url = new URLSearchParams(search).get('scene');
-    const saved = url ? null : readAutosave(this.storage);
-    let error: string[] | null = null;
-    if (url) error = await this.files.loadUrl(url);
-    else if (saved && this.files.loadText(saved.scene, saved.source, { frame: saved.frame, selection: saved.selection }) === null) {
-      this.status.show(`Restored your autosaved session (${baseName(saved.source)}); Examples… opens a fresh scene.`, 6000);
+    const errors: string[] = [];
+    if (url) errors.push(...(await this.files.loadUrl(url)) ?? []);
+    else {
+      const r = await this.keeper.restore();
+      if (r.kind === 'restored') this.status.show([r.message, ...r.warnings].join(' '), 6000);
+      else if (r.kind === 'failed') errors.push(r.message);
+      else if (r.kind === 'legacy' && this.files.loadText(r.text, r.source, { frame: r.frame, selection: r.selection }) === null) {
+        this.keeper.dropLegacy();
+        this.status.show('Restored your autosaved session; Examples… opens a fresh scene.', 6000);
+      }
     }
-    if (!this.store.session) {
-      if (saved) clearAutosave(this.storage);
-      const fallback = await this.files.loadUrl(DEFAULT_SCENE);
-      error ??= fallback;
-    }
-    if (error) this.errors.show(error);
+    if (!this.store.session) errors.push(...(await this.files.loadUrl(DEFAULT_SCENE)) ?? []);
+    if (errors.length > 0) this.errors.show(errors);
     requestAnimationFrame(this.tickFn);
   }
 
@@ -196,7 +201,7 @@ export class Studio implements ActionHost {
   }
 
   save(): void {
-    this.files.save();
+    if (this.files.save()) this.autosaveView.saved();
   }
 
   // ---- reacting to the store ----
@@ -210,7 +215,6 @@ export class Studio implements ActionHost {
     this.toolbar.setMode(s.scene.timeline.interpolation);
     this.toolbar.setFps(s.scene.timeline.fps);
     if (this.clock.playing) this.clock.start(performance.now(), Math.round(s.engine.frame));
-    this.autosaver.schedule();
   }
 
   /** A new scene: everything that depends on the scene's structure. */
@@ -241,13 +245,6 @@ export class Studio implements ActionHost {
     this.draw.setSelected(i);
     this.refreshSelection();
     this.dirty = true;
-    this.autosaver.schedule();
-  }
-
-  private snapshot() {
-    const s = this.store.session;
-    if (!s) return null;
-    return { scene: this.files.sceneText(), source: this.store.source, frame: Math.round(s.engine.frame), selection: this.store.selectedName };
   }
 
   // ---- frame loop ----
@@ -293,7 +290,7 @@ export class Studio implements ActionHost {
     this.toolbar.setFrame(f);
     this.timeline.setFrame(f);
     this.refreshKeyState();
-    this.autosaver.schedule();
+    this.keeper?.saver?.viewChanged();
   }
 
   private redraw(): void {

@@ -5,18 +5,8 @@
 import './styles/studio.css';
 import { Studio } from './app';
 
-function storage(): Storage | null {
-  try {
-    const s = window.localStorage;
-    s.getItem('inbetween.probe');
-    return s;
-  } catch {
-    return null; // storage disabled: no autosave
-  }
-}
-
 try {
-  const studio = new Studio(document.body, storage());
+  const studio = new Studio(document.body);
   void studio.start(location.search);
 } catch (err) {
   const message = document.createElement('p');

@@ -65,6 +65,7 @@ const uiLayers: Record<string, string[]> = {
   panels: ['panels', 'input', 'session', 'widgets'],
   viewport: ['viewport', 'input', 'session', 'widgets'],
   viz: ['viz', 'viewport', 'session', 'widgets'],
+  storage: ['storage', 'session'],
   actions: ['actions', 'files', 'input', 'panels', 'session', 'viewport', 'viz', 'widgets'],
 };
 

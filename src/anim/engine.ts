@@ -197,6 +197,11 @@ export class Engine {
     return this.posed[i] === 1;
   }
 
+  /** Node i's unkeyed pose (a live view), or null when it holds none. */
+  poseOf(i: number): Float64Array | null {
+    return this.posed[i] === 1 ? this.poseBuf.subarray(16 * i, 16 * i + 16) : null;
+  }
+
   /** Marks node i for re-evaluation (its timeline changed); drops its pose. */
   invalidate(i: number): void {
     this.dropPose(i);

@@ -105,12 +105,15 @@ describe('update and change notification', () => {
   it('a pose holds until the frame changes, and only the posed subtree is recomputed', () => {
     const e = small();
     e.update();
+    expect(e.poseOf(0)).toBeNull();
     e.setPose(0, tr(7, 7, 7));
     expect(e.isPosed(0)).toBe(true);
+    expect(Array.from(e.poseOf(0)!)).toEqual(tr(7, 7, 7)); // readable before the next update
     expect([...e.update()]).toEqual([0, 1]);
     expect(Array.from(e.world(1))).toEqual(tr(7, 8, 7));
     e.setFrame(1);
     expect(e.isPosed(0)).toBe(false);
+    expect(e.poseOf(0)).toBeNull();
     e.update();
     expect(Array.from(e.local(0))).toEqual(tr(1, 0, 0));
   });

@@ -58,7 +58,7 @@ export class SceneFiles {
     const name = baseName(source);
     const r = parseScene(text, name);
     if (!r.ok) return formatErrors(name, r.errors);
-    this.store.install(r.scene, source, options);
+    this.store.install(r.scene, source, { ...options, text });
     return null;
   }
 
@@ -69,13 +69,14 @@ export class SceneFiles {
     return this.text ?? '';
   }
 
-  /** Downloads the scene as `<name>.json`. */
-  save(): void {
+  /** Downloads the scene as `<name>.json`; false when there is no scene. */
+  save(): boolean {
     const s = this.store.session;
-    if (!s) return;
+    if (!s) return false;
     const name = sceneFileName(s.scene.name);
     downloadText(name, this.sceneText());
     this.messages.status(`Saved ${name}`);
+    return true;
   }
 
   private report(errors: string[] | null, source: string): void {

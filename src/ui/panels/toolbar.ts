@@ -33,6 +33,8 @@ export class Toolbar {
   readonly fileInput: HTMLInputElement;
   /** Where view toggles (issue 5: ghosts, motion path, compare) are appended. */
   readonly viewSlot: HTMLElement;
+  /** After the file buttons: the autosave indicator, export buttons. */
+  readonly fileSlot: HTMLElement;
   private readonly examples: HTMLSelectElement;
   private readonly mode: HTMLSelectElement;
   private readonly play: HTMLButtonElement;
@@ -60,6 +62,7 @@ export class Toolbar {
     this.fps = el('input', { testid: 'fps', attrs: { type: 'number', min: '1', max: '240', step: '1', 'aria-label': 'Frames per second', title: 'Frames per second' } });
     this.fps.addEventListener('change', () => this.takeFps());
     this.viewSlot = el('div', { class: 'group views', attrs: { 'data-slot': 'views', role: 'group', 'aria-label': 'Views' } });
+    this.fileSlot = el('span', { class: 'file-slot', attrs: { 'data-slot': 'file' } });
     for (const select of [this.examples, this.mode]) blurAfterPointerChoice(select);
     this.element = el('header', { class: 'toolbar', attrs: { role: 'toolbar', 'aria-label': 'Studio' } }, [
       el('div', { class: 'group brand' }, [el('strong', { text: 'Inbetween' })]),
@@ -68,6 +71,7 @@ export class Toolbar {
         this.fileInput,
         button('Save', 'Save the scene file (F4, Ctrl+S)', act('save'), { testid: 'save' }),
         this.examples,
+        this.fileSlot,
       ]),
       el('div', { class: 'group', attrs: { role: 'group', 'aria-label': 'Edit' } }, [this.undo, this.redo]),
       el('div', { class: 'group', attrs: { role: 'group', 'aria-label': 'Playback' } }, [

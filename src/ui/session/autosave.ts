@@ -1,109 +1,282 @@
-// Autosave of the studio session to localStorage: the scene's canonical text,
-// the current frame and the selected object's name, written shortly after each
-// change, so a reload or a crash loses nothing.
-// Invariants: the scene text and the small state record (frame, selection,
-// source) live under two keys; the scene key is rewritten only when the text
-// changed, so playback (frame changes) writes a few bytes, not the scene; a
-// stored value that does not parse reads as "no autosave"; storage failures
-// (quota, private mode) are reported once to the caller and never thrown.
-// Cost: debounced; O(scene size) only when the scene changed.
+// The studio's autosave, written incrementally to a record store (IndexedDB in
+// the page, a Map in tests). A session is stored as records: the text the
+// scene was loaded from ('base'), one record per object whose keys or mode
+// changed since ('object/<i>'), the scene-wide fields ('scene'), one record
+// per undo-history entry ('edit/<id>'), the view state ('state': frame,
+// selection, unkeyed poses, the history's order) and 'meta'. An edit rewrites
+// only the records it touched, so its cost is flat in the scene's size.
+// Invariants: each flush is one atomic store write (all its records or none),
+// so the stored session is always some moment of the user's work; flushes
+// never overlap and a failed one keeps its records dirty for the next try;
+// `status` says 'failed' from a failed write until a later write succeeds.
+// Cost: per flush O(records touched since the last one); a load writes the
+// base text once (one string copy).
+import type { Mode } from '../../anim';
+import { serializeScene } from '../../scene';
+import type { Edit, Session } from './edits';
+import type { SessionStore } from './store';
 
-/** What an autosave holds. */
-export interface Snapshot {
-  /** The scene file text (canonical v1). */
-  readonly scene: string;
-  /** The file name or URL it came from, for messages. */
+/** The record store behind the autosave (an IndexedDB adapter in the page, a fake in tests). */
+export interface AutosaveStore {
+  /** Every record of one session, or null when the session does not exist. */
+  read(session: string): Promise<Map<string, unknown> | null>;
+  /** Writes one session's puts and deletes atomically (`clear` first drops every record of it). */
+  write(session: string, batch: AutosaveBatch): Promise<void>;
+  /** The stored sessions' meta records. */
+  list(): Promise<AutosaveMeta[]>;
+  /** Deletes one session. */
+  remove(session: string): Promise<void>;
+}
+
+/** One atomic write. */
+export interface AutosaveBatch {
+  readonly clear: boolean;
+  readonly puts: ReadonlyMap<string, unknown>;
+  readonly deletes: readonly string[];
+  /** The session's meta record (also kept where `list` finds it). */
+  readonly meta: AutosaveMeta;
+}
+
+/** What `list` knows of a session. */
+export interface AutosaveMeta {
+  readonly session: string;
+  readonly format: 'inbetween-autosave';
+  readonly version: 1;
+  /** Grows by one with every successful write. */
+  readonly revision: number;
+  /** When it was written (ms since the epoch, from the saver's clock). */
+  readonly savedAt: number;
+  readonly name: string;
   readonly source: string;
-  /** The current frame (NaN when the stored state was unreadable). */
+}
+
+/** A stored object's keys and mode (written once the object differs from the base text). */
+export interface ObjectRecord {
+  readonly frames: Float64Array;
+  /** 16 numbers per key, column-major. */
+  readonly matrices: Float64Array;
+  readonly interpolation: Mode | null;
+}
+
+/** The scene-wide fields an edit can change. */
+export interface SceneRecord {
+  readonly fps: number;
+  readonly interpolation: Mode;
+}
+
+/** The view state and the history's order. */
+export interface StateRecord {
   readonly frame: number;
   readonly selection: string | null;
+  readonly poses: readonly { readonly object: number; readonly matrix: Float64Array }[];
+  /** Ids of the 'edit/<id>' records: the undo stack, oldest first, and the redo stack. */
+  readonly done: readonly number[];
+  readonly undone: readonly number[];
 }
 
-/** The localStorage key of the scene text. */
-export const AUTOSAVE_KEY = 'inbetween.autosave.v1';
-/** The localStorage key of the frame, selection and source. */
-export const AUTOSAVE_STATE_KEY = 'inbetween.autosave.v1.state';
+/** Where the saver is. */
+export type AutosaveStatus =
+  | { readonly state: 'saved'; readonly revision: number }
+  | { readonly state: 'pending' }
+  | { readonly state: 'failed'; readonly message: string };
 
-/** The minimal Storage surface used (so tests can pass a Map-backed fake). */
-export type StorageLike = Pick<Storage, 'getItem' | 'setItem' | 'removeItem'>;
-
-/** Reads the autosave, or null when there is none or it is unreadable. */
-export function readAutosave(storage: StorageLike | null): Snapshot | null {
-  const scene = read(storage, AUTOSAVE_KEY);
-  if (!scene) return null;
-  let state: Partial<Snapshot> = {};
-  try {
-    const v = JSON.parse(read(storage, AUTOSAVE_STATE_KEY) ?? '{}') as unknown;
-    if (typeof v === 'object' && v !== null) state = v as Partial<Snapshot>;
-  } catch {
-    /* a broken state record loses only the frame and the selection */
-  }
-  return {
-    scene,
-    source: typeof state.source === 'string' ? state.source : 'autosave',
-    frame: typeof state.frame === 'number' && Number.isFinite(state.frame) ? state.frame : Number.NaN,
-    selection: typeof state.selection === 'string' ? state.selection : null,
-  };
+/** What the saver needs besides the store. */
+export interface AutosaverOptions {
+  /** Delay between a change and its write (coalescing bursts), ms. */
+  readonly delayMs?: number;
+  /** Delay before retrying a failed write, ms (doubles up to 30 s). */
+  readonly retryMs?: number;
+  /** Wall clock for `savedAt` (ms). */
+  readonly now?: () => number;
+  /** Told whenever the status changes. */
+  readonly onStatus?: (status: AutosaveStatus) => void;
 }
 
-function read(storage: StorageLike | null, key: string): string | null {
-  try {
-    return storage?.getItem(key) ?? null;
-  } catch {
-    return null;
-  }
-}
-
-/** Removes the autosave. */
-export function clearAutosave(storage: StorageLike | null): void {
-  try {
-    storage?.removeItem(AUTOSAVE_KEY);
-    storage?.removeItem(AUTOSAVE_STATE_KEY);
-  } catch {
-    /* nothing stored or storage unavailable: nothing to clear */
-  }
-}
-
-/** Debounced writer: schedule() after each change, flush() on page hide. */
+/** Writes one session of a SessionStore to an AutosaveStore as it changes. */
 export class Autosaver {
+  private readonly dirtyObjects = new Set<number>();
+  private sceneDirty = false;
+  private stateDirty = false;
+  private reset = false;
+  private baseText: string | null = null;
+  private revision = 0;
+  private readonly ids = new WeakMap<Edit, number>();
+  private nextId = 1;
+  private written = new Set<number>();
   private timer: ReturnType<typeof setTimeout> | null = null;
-  private failed = false;
-  private written: string | null = null;
+  private writing: Promise<void> | null = null;
+  private retryDelay: number;
+  private current: AutosaveStatus = { state: 'saved', revision: 0 };
 
-  /**
-   * @param storage where to write (null disables autosave)
-   * @param snapshot produces the current state when a write happens
-   * @param onError told once when a write fails
-   */
   constructor(
-    private readonly storage: StorageLike | null,
-    private readonly snapshot: () => Snapshot | null,
-    private readonly onError: (message: string) => void,
-    private readonly delayMs = 250,
-  ) {}
-
-  /** Asks for a write within delayMs (coalescing bursts of changes). */
-  schedule(): void {
-    if (this.timer !== null || !this.storage) return;
-    this.timer = setTimeout(() => this.flush(), this.delayMs);
+    private readonly store: AutosaveStore,
+    private readonly sessionId: string,
+    private readonly source: SessionStore,
+    private readonly options: AutosaverOptions = {},
+  ) {
+    this.retryDelay = options.retryMs ?? 2000;
+    source.changed.subscribe((c) => {
+      if (c.kind === 'load') this.loaded(c.text ?? null);
+      else if (c.edit) this.touch(c.edit);
+      this.stateDirty = true;
+      this.schedule();
+    });
+    source.selection.subscribe(() => this.viewChanged());
   }
 
-  /** Writes now. */
-  flush(): void {
+  /** The saver's status. */
+  get status(): AutosaveStatus {
+    return this.current;
+  }
+
+  /** Whether some change is not stored yet (pending, writing or failed). */
+  get unsaved(): boolean {
+    return this.current.state !== 'saved' || this.timer !== null || this.writing !== null;
+  }
+
+  /** Continues a restored session: its revision, written history ids and whether its base is stored. */
+  resume(revision: number, edits: ReadonlyMap<number, Edit>): void {
+    this.revision = revision;
+    this.written = new Set(edits.keys());
+    for (const [id, edit] of edits) this.ids.set(edit, id);
+    this.nextId = Math.max(0, ...edits.keys()) + 1;
+    this.reset = false;
+    this.baseText = null;
+  }
+
+  /** The frame, selection or a pose changed: rewrite the small state record soon. */
+  viewChanged(): void {
+    this.stateDirty = true;
+    this.schedule();
+  }
+
+  /** Asks for a write within delayMs. */
+  schedule(): void {
+    if (this.timer !== null) return;
+    if (this.current.state === 'saved') this.setStatus({ state: 'pending' });
+    this.timer = setTimeout(() => void this.flush(), this.options.delayMs ?? 150);
+  }
+
+  /** Writes everything that changed now; resolves when stored (or failed). */
+  async flush(): Promise<void> {
     if (this.timer !== null) clearTimeout(this.timer);
     this.timer = null;
-    const snap = this.snapshot();
-    if (!snap || !this.storage) return;
+    while (this.writing) await this.writing;
+    if (!this.hasWork()) return;
+    this.writing = this.writeOnce();
     try {
-      if (snap.scene !== this.written) {
-        this.storage.setItem(AUTOSAVE_KEY, snap.scene);
-        this.written = snap.scene;
-      }
-      this.storage.setItem(AUTOSAVE_STATE_KEY, JSON.stringify({ source: snap.source, frame: snap.frame, selection: snap.selection }));
-      this.failed = false;
-    } catch (err) {
-      if (!this.failed) this.onError(`Autosave failed: ${err instanceof Error ? err.message : String(err)}`);
-      this.failed = true;
+      await this.writing;
+    } finally {
+      this.writing = null;
     }
   }
+
+  private hasWork(): boolean {
+    return this.reset || this.sceneDirty || this.stateDirty || this.dirtyObjects.size > 0;
+  }
+
+  private loaded(text: string | null): void {
+    const s = this.source.session;
+    this.reset = true;
+    // A scene without source text (an import built in code) is stored as its canonical text.
+    this.baseText = text ?? (s ? serializeScene(s.scene) : '');
+    this.dirtyObjects.clear();
+    this.sceneDirty = false;
+    this.written = new Set();
+  }
+
+  private touch(edit: Edit): void {
+    for (const c of edit.changes) {
+      if (c.kind === 'keys' || c.kind === 'object-mode') this.dirtyObjects.add(c.object);
+      else if (c.kind === 'scene-mode' || c.kind === 'fps') this.sceneDirty = true;
+    }
+  }
+
+  private async writeOnce(): Promise<void> {
+    const s = this.source.session;
+    if (!s) return;
+    const taken = { objects: [...this.dirtyObjects], scene: this.sceneDirty, reset: this.reset, base: this.baseText };
+    this.dirtyObjects.clear();
+    this.sceneDirty = false;
+    this.stateDirty = false;
+    this.reset = false;
+    const { batch, ids } = this.batch(s, taken);
+    try {
+      await this.store.write(this.sessionId, batch);
+      this.revision = batch.meta.revision;
+      this.written = ids;
+      this.baseText = null;
+      this.retryDelay = this.options.retryMs ?? 2000;
+      if (!this.hasWork() && this.timer === null) this.setStatus({ state: 'saved', revision: this.revision });
+    } catch (err) {
+      for (const i of taken.objects) this.dirtyObjects.add(i);
+      this.sceneDirty ||= taken.scene;
+      this.reset ||= taken.reset;
+      this.baseText ??= taken.base;
+      this.stateDirty = true;
+      this.setStatus({ state: 'failed', message: err instanceof Error ? err.message : String(err) });
+      this.retry();
+    }
+  }
+
+  private batch(s: Session, taken: { objects: number[]; scene: boolean; reset: boolean; base: string | null }) {
+    const puts = new Map<string, unknown>();
+    if (taken.reset) puts.set('base', taken.base ?? '');
+    for (const i of taken.objects) puts.set(`object/${i}`, objectRecord(s, i));
+    if (taken.scene || taken.reset) puts.set('scene', { fps: s.scene.timeline.fps, interpolation: s.scene.timeline.interpolation } satisfies SceneRecord);
+    const { done, undone } = this.source.history.entries();
+    const ids = new Set<number>();
+    const idOf = (e: Edit) => {
+      let id = this.ids.get(e);
+      if (id === undefined) this.ids.set(e, (id = this.nextId++));
+      ids.add(id);
+      if (!this.written.has(id) || taken.reset) puts.set(`edit/${id}`, e);
+      return id;
+    };
+    const state: StateRecord = {
+      frame: s.engine.frame,
+      selection: this.source.selectedName,
+      poses: poses(s),
+      done: done.map(idOf),
+      undone: undone.map(idOf),
+    };
+    puts.set('state', state);
+    const deletes = taken.reset ? [] : [...this.written].filter((id) => !ids.has(id)).map((id) => `edit/${id}`);
+    const meta: AutosaveMeta = {
+      session: this.sessionId, format: 'inbetween-autosave', version: 1, revision: this.revision + 1,
+      savedAt: (this.options.now ?? Date.now)(), name: s.scene.name, source: this.source.source,
+    };
+    puts.set('meta', meta);
+    return { batch: { clear: taken.reset, puts, deletes, meta } satisfies AutosaveBatch, ids };
+  }
+
+  private retry(): void {
+    if (this.timer !== null) return;
+    const delay = this.retryDelay;
+    this.retryDelay = Math.min(30_000, delay * 2);
+    this.timer = setTimeout(() => void this.flush(), delay);
+  }
+
+  private setStatus(status: AutosaveStatus): void {
+    this.current = status;
+    this.options.onStatus?.(status);
+  }
+}
+
+/** Object i's keys and mode as a record. */
+export function objectRecord(s: Session, i: number): ObjectRecord {
+  const t = s.engine.timelineOf(i);
+  const frames = t.frames();
+  const matrices = new Float64Array(16 * frames.length);
+  frames.forEach((f, k) => matrices.set(t.matrixAt(f)!, 16 * k));
+  return { frames: Float64Array.from(frames), matrices, interpolation: s.scene.objects[i].interpolation };
+}
+
+function poses(s: Session): { object: number; matrix: Float64Array }[] {
+  const out: { object: number; matrix: Float64Array }[] = [];
+  for (let i = 0; i < s.engine.size; i++) {
+    const pose = s.engine.poseOf(i);
+    if (pose) out.push({ object: i, matrix: Float64Array.from(pose) });
+  }
+  return out;
 }

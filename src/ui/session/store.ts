@@ -9,8 +9,8 @@
 // Cost: O(1) per call plus the listeners' work.
 import type { Scene } from '../../scene';
 import { createEngine } from '../../scene';
-import type { Session } from './edits';
-import { History, type Edit } from './history';
+import { applyEdit, type Edit, type Session } from './edits';
+import { History } from './history';
 import { Emitter } from './signal';
 
 /** What changed the scene: a new scene, an edit, or a replay of one. */
@@ -21,6 +21,8 @@ export interface SceneChange {
   readonly kind: ChangeKind;
   /** The edit applied, undone or redone (absent for a load). */
   readonly edit?: Edit;
+  /** For a load: the text the scene was read from, when there is one (the autosave keeps it). */
+  readonly text?: string;
 }
 
 /** Where an installed scene starts. */
@@ -29,11 +31,13 @@ export interface InstallOptions {
   readonly frame?: number;
   /** The name of the object to select. */
   readonly selection?: string | null;
+  /** The file text the scene was parsed from (handed to `changed` listeners once). */
+  readonly text?: string;
 }
 
 /** The session and its change signals. */
 export class SessionStore {
-  readonly history: History;
+  readonly history: History<Edit>;
   /** After every load, edit, undo and redo. */
   readonly changed = new Emitter<SceneChange>();
   /** After the selection changed (payload: the new index, -1 for none). */
@@ -45,7 +49,9 @@ export class SessionStore {
   private selectedIndex = -1;
 
   constructor(historyLimit = 500) {
-    this.history = new History(historyLimit, () => this.historyChanged.emit());
+    this.history = new History<Edit>((edit, direction) => {
+      if (this.currentSession) applyEdit(this.currentSession, edit, direction);
+    }, historyLimit, () => this.historyChanged.emit());
   }
 
   /** The scene and engine, or null before the first load. */
@@ -81,7 +87,7 @@ export class SessionStore {
     engine.update();
     this.history.clear();
     this.selectedIndex = options.selection ? engine.indexOf(options.selection) : -1;
-    this.changed.emit({ kind: 'load' });
+    this.changed.emit({ kind: 'load', text: options.text });
     this.selection.emit(this.selectedIndex);
     return session;
   }

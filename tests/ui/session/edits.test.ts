@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { createEngine, parseScene, serializeScene } from '../../../src/scene';
-import { keyPose, poseObject, removeKey, setFps, setObjectMode, setSceneMode, type Session } from '../../../src/ui/session/edits';
+import { applyEdit, keyPose, poseObject, removeKey, setFps, setObjectMode, setSceneMode, touched, type Edit, type Session } from '../../../src/ui/session/edits';
 import { History } from '../../../src/ui/session/history';
 
 const T = (x: number) => [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x, 0, 0, 1];
@@ -21,12 +21,14 @@ function session(): Session {
   return { scene: r.scene, engine };
 }
 
+const history = (s: Session) => new History<Edit>((e, d) => applyEdit(s, e, d));
+
 describe('edits', () => {
   it('keys the interpolated pose and undoes back to no key', () => {
     const s = session();
     s.engine.setFrame(5);
     s.engine.update();
-    const h = new History();
+    const h = history(s);
     h.record(keyPose(s, 0));
     expect(s.engine.timelineOf(0).frames()).toEqual([0, 5, 10]);
     expect(s.engine.timelineOf(0).matrixAt(5)![12]).toBeCloseTo(5, 12);
@@ -40,7 +42,7 @@ describe('edits', () => {
     const s = session();
     s.engine.setFrame(10);
     s.engine.update();
-    const h = new History();
+    const h = history(s);
     h.record(poseObject(s, 0, T(42)));
     s.engine.update();
     expect(s.engine.local(0)[12]).toBe(42);
@@ -61,7 +63,7 @@ describe('edits', () => {
     const s = session();
     s.engine.setFrame(3);
     s.engine.update();
-    const h = new History();
+    const h = history(s);
     h.record(poseObject(s, 1, T(7)));
     s.engine.setFrame(8);
     s.engine.update();
@@ -75,7 +77,7 @@ describe('edits', () => {
   it('removes a key but never the last one', () => {
     const s = session();
     s.engine.setFrame(10);
-    const h = new History();
+    const h = history(s);
     const e = removeKey(s, 0);
     expect(e).not.toBeNull();
     h.record(e!);
@@ -91,7 +93,7 @@ describe('edits', () => {
 
   it('mode and fps edits reach both the scene and the engine, and the saved text', () => {
     const s = session();
-    const h = new History();
+    const h = history(s);
     h.record(setSceneMode(s, 'step')!);
     h.record(setObjectMode(s, 1, 'catmull-rom')!);
     h.record(setFps(s, 30)!);

@@ -1,0 +1,47 @@
+// The autosave's face: a small indicator in the toolbar (`[data-testid=
+// autosave-state]`, data-state saved / pending / failed / off) and, when a
+// write fails, a warning over the viewport (`[data-testid=autosave-warning]`)
+// that stays until a later write or a file save succeeds, with a Save button.
+// Invariants: the warning can only be hidden by a success, never by a timer
+// or another message; text only via textContent.
+// Cost: O(1) per status change.
+import type { AutosaveStatus } from '../session/autosave';
+import { button, el } from '../widgets/dom';
+
+/** The indicator and the warning. */
+export class AutosaveView {
+  /** Goes in the toolbar. */
+  readonly indicator: HTMLElement;
+  /** Goes over the viewport. */
+  readonly warning: HTMLElement;
+  private readonly warningText: HTMLElement;
+
+  constructor(onSave: () => void) {
+    this.indicator = el('span', { class: 'autosave-state', testid: 'autosave-state', attrs: { 'data-state': 'pending', title: 'Autosave' } });
+    this.warningText = el('span', { class: 'autosave-warning-text' });
+    this.warning = el('div', { class: 'autosave-warning', testid: 'autosave-warning', attrs: { role: 'alert' } }, [
+      this.warningText,
+      button('Save file…', 'Download the scene file now (Ctrl+S)', onSave, { class: 'autosave-save' }),
+    ]);
+    this.warning.hidden = true;
+  }
+
+  /** Shows a status of the autosave (null: no storage in this browser). */
+  show(status: AutosaveStatus | null): void {
+    const state = status?.state ?? 'off';
+    this.indicator.dataset.state = state;
+    this.indicator.textContent = state === 'saved' ? 'Saved' : state === 'pending' ? 'Saving…' : state === 'failed' ? 'Not saved' : 'No autosave';
+    this.indicator.title = state === 'saved' ? 'Your work is autosaved in this browser'
+      : state === 'failed' ? 'Autosave is failing: save the scene file to keep your latest changes'
+        : state === 'off' ? 'This browser gives the page no storage: nothing is autosaved' : 'Autosaving…';
+    if (status?.state === 'failed') {
+      this.warningText.textContent = `Autosave failed: ${status.message}. Your latest changes are only in this tab; save the scene file to keep them (the studio keeps retrying).`;
+      this.warning.hidden = false;
+    } else if (status?.state === 'saved') this.warning.hidden = true;
+  }
+
+  /** A file save succeeded: the work is safe, so the warning may go. */
+  saved(): void {
+    this.warning.hidden = true;
+  }
+}
