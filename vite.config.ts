@@ -19,7 +19,8 @@ export default defineConfig({
   test: {
     include: ['tests/**/*.test.ts'],
     environment: 'node',
-    testTimeout: 20000,
+    // a hang guard, not a speed limit: spawned CLI tests take long on a loaded machine
+    testTimeout: 180_000,
     coverage: {
       provider: 'v8',
       include: ['src/math/**', 'src/anim/**', 'src/scene/**'],

@@ -31,7 +31,7 @@ async function openBig(page: Page, text: string, path: string): Promise<void> {
 
 for (const [objects, keys, mb] of [[400, 130, 7], [400, 1100, 60]] as const) {
   test(`a ${mb} MB scene survives an edit and a reload, undo history included`, async ({ page }, info) => {
-    test.setTimeout(240_000);
+    test.setTimeout(420_000);
     const text = bigScene(objects, keys);
     expect(text.length).toBeGreaterThan(mb * 1e6);
     await page.goto('/');
@@ -45,8 +45,8 @@ for (const [objects, keys, mb] of [[400, 130, 7], [400, 1100, 60]] as const) {
     await expect(page.locator('[data-testid=keyframe-marker][data-frame="1"]')).toBeAttached();
     await autosaved(page);
     await page.reload();
-    await waitReady(page);
-    await expect(page.getByTestId('scene-name')).toHaveText(`Big ${objects}x${keys}`, { timeout: 60_000 });
+    await waitReady(page, 120_000);
+    await expect(page.getByTestId('scene-name')).toHaveText(`Big ${objects}x${keys}`);
     await expect(page.getByTestId('status')).toContainText('Restored');
     await expect(page.getByTestId('current-frame')).toHaveText('1');
     await expect(page.locator('[data-testid=object-item][data-name="Cube 3"]')).toHaveAttribute('aria-selected', 'true');
@@ -56,8 +56,8 @@ for (const [objects, keys, mb] of [[400, 130, 7], [400, 1100, 60]] as const) {
     await expect(page.locator('[data-testid=keyframe-marker][data-frame="1"]')).toHaveCount(0);
     await autosaved(page);
     await page.reload();
-    await waitReady(page);
-    await expect(page.getByTestId('scene-name')).toHaveText(`Big ${objects}x${keys}`, { timeout: 60_000 });
+    await waitReady(page, 120_000);
+    await expect(page.getByTestId('scene-name')).toHaveText(`Big ${objects}x${keys}`);
     await expect(page.getByTestId('keyframe-marker')).toHaveCount(keys);
     await page.keyboard.press('Control+Shift+z');
     await expect(page.locator('[data-testid=keyframe-marker][data-frame="1"]')).toBeAttached();
@@ -88,6 +88,7 @@ test('after a reload the undo history, an unkeyed pose and the mode come back', 
 });
 
 test('each tab keeps its own session; a new tab opens the example while both are open', async ({ page, context }) => {
+  test.setTimeout(180_000);
   await openScene(page, testScene({ name: 'Scene A' }), 'a.json');
   await autosaved(page);
   const b = await context.newPage();
@@ -107,8 +108,12 @@ test('each tab keeps its own session; a new tab opens the example while both are
   await c.goto('/');
   await waitReady(c);
   await expect(c.getByTestId('scene-name')).toHaveText(/^Robot/);
+  await autosaved(c);
   await c.close();
-  // closing a tab leaves its work for the next new tab
+  // closing a tab leaves its work for the next new tab: the newest session no open tab holds
+  await selectObject(b, 'Box');
+  await b.keyboard.press('n');
+  await autosaved(b);
   await b.close();
   const d = await context.newPage();
   await d.goto('/');

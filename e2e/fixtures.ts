@@ -6,12 +6,16 @@ import { inflateSync } from 'node:zlib';
 
 export const test = base.extend<{ failOnConsoleErrors: void }>({
   failOnConsoleErrors: [
-    async ({ page }, use) => {
+    async ({ page, context }, use) => {
       const problems: string[] = [];
-      page.on('console', (msg) => {
-        if (msg.type() === 'error') problems.push(`console.error: ${msg.text()}`);
-      });
-      page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+      const watch = (p: Page) => {
+        p.on('console', (msg) => {
+          if (msg.type() === 'error') problems.push(`console.error: ${msg.text()}`);
+        });
+        p.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+      };
+      watch(page);
+      context.on('page', watch); // tabs a test opens itself
       await use();
       expect(problems, 'the page logged errors').toEqual([]);
     },
@@ -70,9 +74,9 @@ export async function openScene(page: Page, scene: Record<string, unknown> | str
   await waitReady(page);
 }
 
-/** Waits until the studio has drawn its first frame. */
-export async function waitReady(page: Page): Promise<void> {
-  await expect(page.locator('body[data-ready=true]')).toBeAttached();
+/** Waits until the studio has drawn its first frame (`timeout` for pages that open big scenes). */
+export async function waitReady(page: Page, timeout?: number): Promise<void> {
+  await expect(page.locator('body[data-ready=true]')).toBeAttached({ timeout });
 }
 
 /** The current frame as the page shows it. */

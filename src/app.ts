@@ -23,6 +23,7 @@ import { Inspector } from './ui/panels/inspector/inspector';
 import { Layout } from './ui/panels/layout';
 import { ErrorArea, StatusLine } from './ui/panels/messages';
 import { Outliner } from './ui/panels/outliner';
+import { PanelSync } from './ui/panels/sync';
 import { TimelineStrip } from './ui/panels/timeline/timeline';
 import { Toolbar } from './ui/panels/toolbar';
 import { AutosaveView } from './ui/panels/autosave';
@@ -66,6 +67,7 @@ export class Studio implements ActionHost {
   private readonly fly = new FlyKeys();
   private readonly keyState = createKeyState();
   private readonly autosaveView: AutosaveView;
+  private readonly panels: PanelSync;
   private keeper: WorkKeeper | null = null;
   private dirty = true;
   private stamp = 0;
@@ -116,11 +118,13 @@ export class Studio implements ActionHost {
       if (e.key === 'Escape' && this.help.open) this.help.close();
     });
     new ViewportInput(this.layout.canvas, this, this.draw, this.renderer);
+    this.panels = new PanelSync(store, this);
     store.changed.subscribe((c) => this.sceneChanged(c));
-    store.selection.subscribe(() => this.selectionChanged());
-    store.historyChanged.subscribe(() => this.syncHistory());
+    store.selection.subscribe((i) => {
+      this.draw.setSelected(i);
+      this.dirty = true;
+    });
     this.syncTools();
-    this.syncHistory();
     this.viz = new Viz(this);
   }
 
@@ -211,9 +215,6 @@ export class Studio implements ActionHost {
     if (change.kind === 'load') this.installed();
     this.stamp++;
     this.dirty = true;
-    this.refreshSelection();
-    this.toolbar.setMode(s.scene.timeline.interpolation);
-    this.toolbar.setFps(s.scene.timeline.fps);
     if (this.clock.playing) this.clock.start(performance.now(), Math.round(s.engine.frame));
   }
 
@@ -226,25 +227,8 @@ export class Studio implements ActionHost {
     this.renderer.setMeshes(buildMeshes(scene));
     this.draw.setScene(scene, engine);
     this.rig.setCameras(scene.cameras);
-    this.outliner.setObjects(scene.objects.map((o) => ({
-      name: o.name, parent: o.parent === null ? -1 : engine.indexOf(o.parent), hint: o.mesh ?? 'group',
-    })));
-    const t = scene.timeline;
-    this.timeline.setRange(t.start, t.end);
-    this.toolbar.setRange(t.end);
-    this.outliner.setTitle(scene.name);
-    document.title = `${scene.name} — Inbetween`;
-    this.errors.clear();
     this.shownFrame = Number.NaN;
     this.syncTools();
-  }
-
-  private selectionChanged(): void {
-    const i = this.store.selected;
-    this.outliner.setSelected(i);
-    this.draw.setSelected(i);
-    this.refreshSelection();
-    this.dirty = true;
   }
 
   // ---- frame loop ----
@@ -277,7 +261,7 @@ export class Studio implements ActionHost {
       this.height = canvas.clientHeight;
       this.dirty = true;
     }
-    if (this.store.selected >= 0) this.inspector.setMatrix(e.local(this.store.selected));
+    this.panels.live();
     if (this.dirty) this.redraw();
   }
 
@@ -286,10 +270,7 @@ export class Studio implements ActionHost {
     this.shownFrame = e.frame;
     this.stamp++;
     this.dirty = true;
-    const f = Math.round(e.frame);
-    this.toolbar.setFrame(f);
-    this.timeline.setFrame(f);
-    this.refreshKeyState();
+    this.panels.frameChanged(Math.round(e.frame));
     this.keeper?.saver?.viewChanged();
   }
 
@@ -301,32 +282,5 @@ export class Studio implements ActionHost {
     this.renderer.render(frame);
     this.dirty = false;
     document.body.dataset.ready = 'true';
-  }
-
-  /** Markers, inspector facts and key state of the selection (after a selection change or an edit). */
-  private refreshSelection(): void {
-    const s = this.store.session;
-    const i = this.store.selected;
-    this.timeline.setKeys(s && i >= 0 ? s.engine.timelineOf(i).frames() : []);
-    const o = s && i >= 0 ? s.scene.objects[i] : null;
-    this.inspector.show(o && s ? {
-      name: o.name, mesh: o.mesh ?? '(group)', material: o.material ?? '(default)', parent: o.parent ?? '(none)',
-      mode: o.interpolation, sceneMode: s.scene.timeline.interpolation,
-    } : null);
-    this.refreshKeyState();
-  }
-
-  private refreshKeyState(): void {
-    const s = this.store.session;
-    const i = this.store.selected;
-    if (!s || i < 0) return;
-    const t = s.engine.timelineOf(i);
-    const f = Math.round(s.engine.frame);
-    this.inspector.setKeyState(f, t.has(f), t.size, s.engine.isPosed(i));
-  }
-
-  private syncHistory(): void {
-    const h = this.store.history;
-    this.toolbar?.setHistory(h.canUndo, h.canRedo, h.undoLabel, h.redoLabel);
   }
 }
