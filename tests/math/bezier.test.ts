@@ -1,0 +1,140 @@
+// The cubic-bezier timing function: the CSS presets at sample points (values
+// worked out with exact rational arithmetic, 120 bisection steps on the
+// Bernstein form, rounded to 20 digits), and properties of the solver
+// against an independent bisection written here.
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import {
+  BEZIER_COEFFICIENTS, bezierCoefficients, bezierEase, bezierSolve, bezierX, bezierY, cubicBezier,
+} from '../../src/math/index';
+
+/** Bernstein form of one coordinate (control values p1, p2; ends 0 and 1). */
+const bern = (p1: number, p2: number, s: number) => 3 * (1 - s) * (1 - s) * s * p1 + 3 * (1 - s) * s * s * p2 + s * s * s;
+
+/** Derivative of the Bernstein form in s. */
+const dbern = (p1: number, p2: number, s: number) => 3 * (1 - s) * (1 - s) * p1 + 6 * (1 - s) * s * (p2 - p1) + 3 * s * s * (1 - p2);
+
+/** The s where x(s) = u, by 200 bisection steps on the Bernstein form. */
+function referenceS(x1: number, x2: number, u: number): number {
+  let lo = 0;
+  let hi = 1;
+  for (let i = 0; i < 200; i++) {
+    const m = 0.5 * (lo + hi);
+    if (bern(x1, x2, m) < u) lo = m;
+    else hi = m;
+  }
+  return 0.5 * (lo + hi);
+}
+
+/** y at the s where x(s) = u. */
+const reference = (x1: number, y1: number, x2: number, y2: number, u: number) => bern(y1, y2, referenceS(x1, x2, u));
+
+/**
+ * 1e-9, plus what the problem's own conditioning allows: x(s) is evaluated to
+ * a few ulps (~1e-15 absolute), which moves y by |dy/du| times that.
+ */
+function tolerance(x1: number, y1: number, x2: number, y2: number, u: number): number {
+  const s = referenceS(x1, x2, u);
+  return 1e-9 + Math.abs(dbern(y1, y2, s) / dbern(x1, x2, s)) * 1e-15;
+}
+
+const coefficients = (x1: number, y1: number, x2: number, y2: number) => bezierCoefficients(new Float64Array(6), 0, x1, y1, x2, y2);
+const unit = fc.double({ min: 0, max: 1, noNaN: true });
+const yArb = fc.double({ min: -1, max: 2, noNaN: true });
+const curve = fc.tuple(unit, yArb, unit, yArb);
+const monotoneCurve = fc.tuple(unit, unit, unit, unit);
+
+describe('CSS presets', () => {
+  const samples = [0.1, 0.25, 0.5, 0.75, 0.9];
+  const presets: [string, [number, number, number, number], number[]][] = [
+    ['ease', [0.25, 0.1, 0.25, 1], [0.09479630571604324626, 0.40851059135539587059, 0.80240338758485698951, 0.96045897834897408422, 0.99431647748455636886]],
+    ['ease-in', [0.42, 0, 1, 1], [0.0170266096515629418, 0.09346465071882485924, 0.31535681257253930425, 0.62186186917489020266, 0.83942784576246652935]],
+    ['ease-out', [0, 0, 0.58, 1], [0.16057215423753347064, 0.37813813082510979733, 0.68464318742746069574, 0.90653534928117514075, 0.98297339034843705819]],
+    ['ease-in-out', [0.42, 0, 0.58, 1], [0.01972245354831119562, 0.12916193104731981164, 0.5, 0.87083806895268018835, 0.98027754645168880437]],
+  ];
+  for (const [name, [x1, y1, x2, y2], values] of presets) {
+    it(`${name} matches the exact values at ${samples.join(', ')}`, () => {
+      samples.forEach((u, i) => expect(Math.abs(cubicBezier(x1, y1, x2, y2, u) - values[i])).toBeLessThan(1e-12));
+    });
+  }
+});
+
+describe('bezierCoefficients', () => {
+  it('writes at the offset, returns out, and reproduces the Bernstein form', () => {
+    const out = new Float64Array(10).fill(7);
+    expect(bezierCoefficients(out, 3, 0.25, 0.1, 0.25, 1)).toBe(out);
+    expect([out[0], out[1], out[2], out[9]]).toEqual([7, 7, 7, 7]);
+    expect(BEZIER_COEFFICIENTS).toBe(6);
+    fc.assert(fc.property(curve, unit, ([x1, y1, x2, y2], s) => {
+      const c = coefficients(x1, y1, x2, y2);
+      expect(Math.abs(bezierX(c, 0, s) - bern(x1, x2, s))).toBeLessThan(1e-14);
+      expect(Math.abs(bezierY(c, 0, s) - bern(y1, y2, s))).toBeLessThan(1e-14);
+    }));
+  });
+});
+
+describe('bezierSolve and bezierEase', () => {
+  it('x(s) = u to 1e-9 (in fact to 1e-12) for any curve', () => {
+    fc.assert(fc.property(curve, unit, ([x1, y1, x2, y2], u) => {
+      const c = coefficients(x1, y1, x2, y2);
+      const s = bezierSolve(c, 0, u);
+      expect(s).toBeGreaterThanOrEqual(0);
+      expect(s).toBeLessThanOrEqual(1);
+      expect(Math.abs(bezierX(c, 0, s) - u)).toBeLessThan(1e-12);
+    }), { numRuns: 3000 });
+  });
+
+  it('y agrees with an independent bisection to 1e-9 (where rounding in x allows it)', () => {
+    fc.assert(fc.property(curve, unit, ([x1, y1, x2, y2], u) => {
+      const got = bezierEase(coefficients(x1, y1, x2, y2), 0, u);
+      expect(Math.abs(got - reference(x1, y1, x2, y2, u))).toBeLessThan(tolerance(x1, y1, x2, y2, u));
+    }), { numRuns: 3000 });
+  });
+
+  it('y to 1e-9 on a grid over the presets and curves with steep or flat ends', () => {
+    const curves = [[0.25, 0.1, 0.25, 1], [0.42, 0, 1, 1], [0, 0, 0.58, 1], [0.42, 0, 0.58, 1], [0, 2, 1, -1], [0.9, -1, 0.1, 2], [0.5, 2, 0.5, -1], [0.05, 0, 0.95, 1]];
+    for (const [x1, y1, x2, y2] of curves) {
+      for (let u = 1 / 64; u < 1; u += 1 / 64) expect(Math.abs(cubicBezier(x1, y1, x2, y2, u) - reference(x1, y1, x2, y2, u))).toBeLessThan(1e-9);
+    }
+  });
+
+  it('the hardest flat spots: x1 = 1, x2 = 0 (x flat at s = 1/2) and the steepest y', () => {
+    for (const u of [0.3, 0.49, 0.4999, 0.5001, 0.51, 0.7]) {
+      expect(Math.abs(cubicBezier(1, 2, 0, -1, u) - reference(1, 2, 0, -1, u))).toBeLessThan(1e-9);
+      expect(Math.abs(cubicBezier(0, 2, 0, 2, u) - reference(0, 2, 0, 2, u))).toBeLessThan(1e-9);
+      expect(Math.abs(cubicBezier(1, -1, 1, -1, u) - reference(1, -1, 1, -1, u))).toBeLessThan(1e-9);
+    }
+  });
+
+  it('is monotone in u for a monotone curve (y1, y2 in [0, 1])', () => {
+    fc.assert(fc.property(monotoneCurve, unit, unit, ([x1, y1, x2, y2], a, b) => {
+      const c = coefficients(x1, y1, x2, y2);
+      const [u0, u1] = a <= b ? [a, b] : [b, a];
+      expect(bezierEase(c, 0, u0)).toBeLessThanOrEqual(bezierEase(c, 0, u1) + 1e-10);
+    }), { numRuns: 2000 });
+  });
+
+  it('endpoints are exact, and inputs beyond them clamp', () => {
+    fc.assert(fc.property(curve, ([x1, y1, x2, y2]) => {
+      const c = coefficients(x1, y1, x2, y2);
+      expect(bezierEase(c, 0, 0)).toBe(0);
+      expect(bezierEase(c, 0, 1)).toBe(1);
+      expect(bezierEase(c, 0, -0.5)).toBe(0);
+      expect(bezierEase(c, 0, 1.5)).toBe(1);
+      expect([bezierSolve(c, 0, 0), bezierSolve(c, 0, 1)]).toEqual([0, 1]);
+    }));
+  });
+
+  it('the linear curve (x = y control points on the diagonal) is the identity', () => {
+    fc.assert(fc.property(unit, unit, unit, (p, q, u) => {
+      expect(Math.abs(cubicBezier(p, p, q, q, u) - u)).toBeLessThan(1e-11);
+    }));
+  });
+
+  it('reads the curve at an offset', () => {
+    const c = new Float64Array(4 + 6);
+    bezierCoefficients(c, 4, 0.42, 0, 0.58, 1);
+    expect(bezierEase(c, 4, 0.5)).toBeCloseTo(0.5, 15);
+    expect(Math.abs(bezierEase(c, 4, 0.25) - 0.12916193104731981164)).toBeLessThan(1e-12);
+  });
+});
