@@ -3,11 +3,15 @@
 // object, against three.js's AnimationMixer playing the same poses as
 // position / quaternion / scale tracks on 1,000 Object3Ds plus
 // scene.updateMatrixWorld(): same objects, same hierarchy, same frames.
+// The same scene with every key eased (the four CSS presets and an
+// overshooting custom curve, in turn) runs in each mode too, against the
+// linear scene in the same rounds: eased ns/object over linear is the cost
+// of easing (the goal: at most 1.2x).
 // Reports ns per object per frame (best of interleaved rounds) and bytes
 // allocated per frame (V8's sampling heap profiler; the goal is 0).
 import { Session } from 'node:inspector';
 import * as THREE from 'three';
-import { Engine, type EngineNode, MODES, type Mode, Timeline } from '../src/anim';
+import { type Ease, Engine, type EngineNode, MODES, type Mode, Timeline } from '../src/anim';
 import { composeTransform } from '../src/math';
 import type { BenchReport } from './report';
 
@@ -53,7 +57,10 @@ const parentOf = (i: number) => (i % GROUP === 0 ? -1 : i - (i % GROUP));
 /** Frame k of the playback: sub-frame steps through the keyed range, wrapping. */
 const frameAt = (k: number) => (k * 0.37) % ((KEYS - 1) * SPACING);
 
-function buildEngine(all: Pose[][]): Engine {
+/** The eases of the eased scene, key k of object i taking EASES[(i + k) % 5]. */
+const EASES: Ease[] = ['ease', 'ease-in', 'ease-out', 'ease-in-out', [0.3, -0.4, 0.6, 1.5]];
+
+function buildEngine(all: Pose[][], eased = false): Engine {
   const m = new Float64Array(16);
   const nodes: EngineNode[] = all.map((keys, i) => ({
     name: `o${i}`,
@@ -62,6 +69,7 @@ function buildEngine(all: Pose[][]): Engine {
     timeline: new Timeline(keys.map((p, k) => ({
       frame: k * SPACING,
       matrix: composeTransform(m, Float64Array.from(p.t), Float64Array.from(p.q), Float64Array.from([p.s[0], 0, 0, 0, p.s[1], 0, 0, 0, p.s[2]])),
+      ease: eased ? EASES[(i + k) % EASES.length] : 'linear',
     }))),
   }));
   return new Engine(nodes, { start: 0, end: (KEYS - 1) * SPACING, fps: FPS, mode: 'polar-slerp' });
@@ -163,13 +171,16 @@ function sampledWindow(loop: Loop, frames: number): void {
 export async function run(): Promise<BenchReport> {
   const all = poses(random(42));
   const engine = buildEngine(all);
+  const easedEngine = buildEngine(all, true);
   const three = buildThree(all);
   const modes = {} as Record<Mode, { nsPerObject: number; bytesPerFrame: number }>;
-  const loops: Loop[] = MODES.map((mode) => (k) => {
-    engine.setMode(mode);
-    engine.setFrame(frameAt(k));
-    engine.update();
-  });
+  const eased = {} as Record<Mode, { nsPerObject: number; bytesPerFrame: number; ratio: number }>;
+  const play = (e: Engine, mode: Mode): Loop => (k) => {
+    e.setMode(mode);
+    e.setFrame(frameAt(k));
+    e.update();
+  };
+  const loops: Loop[] = [...MODES.map((mode) => play(engine, mode)), ...MODES.map((mode) => play(easedEngine, mode))];
   loops.push((k) => {
     three.mixer.setTime(frameAt(k) / FPS);
     three.scene.updateMatrixWorld();
@@ -177,19 +188,26 @@ export async function run(): Promise<BenchReport> {
   const results = measureAll(loops);
   const rows: BenchReport['rows'] = MODES.map((mode, i) => {
     modes[mode] = { nsPerObject: round(results[i].nsPerObject), bytesPerFrame: results[i].bytesPerFrame };
-    return { engine: 'inbetween', mode, 'ns/object': results[i].nsPerObject, 'bytes/frame': results[i].bytesPerFrame };
+    return { engine: 'inbetween', mode, 'ns/object': results[i].nsPerObject, 'bytes/frame': results[i].bytesPerFrame, 'eased / linear': '' };
   });
-  const t = results[MODES.length];
-  rows.push({ engine: 'three.js AnimationMixer', mode: 'linear + slerp', 'ns/object': t.nsPerObject, 'bytes/frame': t.bytesPerFrame });
+  MODES.forEach((mode, i) => {
+    const r = results[MODES.length + i];
+    const ratio = round(r.nsPerObject / results[i].nsPerObject);
+    eased[mode] = { nsPerObject: round(r.nsPerObject), bytesPerFrame: r.bytesPerFrame, ratio };
+    rows.push({ engine: 'inbetween, every key eased', mode, 'ns/object': r.nsPerObject, 'bytes/frame': r.bytesPerFrame, 'eased / linear': `${ratio}x` });
+  });
+  const t = results[2 * MODES.length];
+  rows.push({ engine: 'three.js AnimationMixer', mode: 'linear + slerp', 'ns/object': t.nsPerObject, 'bytes/frame': t.bytesPerFrame, 'eased / linear': '' });
   const threeRatio = round(t.nsPerObject / modes['polar-slerp'].nsPerObject);
   return {
     title: `Engine: ${OBJECTS} objects x ${KEYS} keys, local + world matrices per frame (${FRAMES} frames)`,
     rows,
     notes: [
       `three.js ratio (our polar-slerp speed / three.js speed): ${threeRatio}x`,
+      `eased: keys cycle through ${EASES.map((e) => JSON.stringify(e)).join(', ')}; step ignores eases; the goal is eased / linear <= 1.2x`,
       'ns/object: best of 5 interleaved rounds; bytes/frame: all allocations in the frame loop (sampling heap profiler, 2,000 frames)',
     ],
-    json: { threeRatio, modes, three: { nsPerObject: round(t.nsPerObject), bytesPerFrame: t.bytesPerFrame } },
+    json: { threeRatio, modes, eased, three: { nsPerObject: round(t.nsPerObject), bytesPerFrame: t.bytesPerFrame } },
   };
 }
 

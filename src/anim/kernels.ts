@@ -1,8 +1,10 @@
 // The interpolation kernels, one per mode, in a table keyed by mode. Each
-// fills `out` with the local matrix a fraction seg.t in (0, 1) of the way
-// through the segment between the keys packed at d[seg.a..] and d[seg.b..]
-// (keys.ts layout); the timeline has already found the segment and handled
-// holds and exact key frames.
+// fills `out` with the local matrix a fraction seg.t of the way through the
+// segment between the keys packed at d[seg.a..] and d[seg.b..] (keys.ts
+// layout); the timeline has already found the segment, applied the ease and
+// handled holds and exact key frames. seg.t is in (0, 1) for linear keys;
+// an eased seg.t may be anywhere, and outside [0, 1] the timeline calls
+// OVERSHOOT_KERNELS, which continue each path past its keys.
 // polar-slerp and catmull-rom recompose [R(q)·S t; 0 1] inline (the formula
 // of math's composeTransform, checked against it in tests/anim/kernels.test.ts):
 // this is the per-frame hot path, and the fused form makes one pass.
@@ -91,6 +93,31 @@ function catmullRom(out: Float64Array, d: Float64Array, seg: Segment): void {
   const a = seg.a;
   const b = seg.b;
   const t = seg.t;
+  splines(d, seg);
+  slerpArc(QA, d, a + Q, b + Q, a + ARC, seg);
+  slerpArc(QB, d, a + QOUT, b + QIN, a + ARC + 2, seg);
+  outer.t = 2 * t * (1 - t);
+  slerpUnit(QC, QA, QB, outer);
+  compose(out, TS, QC);
+}
+
+/**
+ * catmull-rom at a parameter outside [0, 1] (an overshooting ease): the
+ * Hermite splines extrapolated, the rotation going on along the keys'
+ * shortest arc, q0·exp(t·log(q0⁻¹q1)) (design.md 3.6), which squad meets at
+ * t = 0 and t = 1.
+ */
+function catmullRomOvershoot(out: Float64Array, d: Float64Array, seg: Segment): void {
+  splines(d, seg);
+  slerpArc(QC, d, seg.a + Q, seg.b + Q, seg.a + ARC, seg);
+  compose(out, TS, QC);
+}
+
+/** TS = the stretch (0..9) and translation (9..12) Hermite segments at seg.t. */
+function splines(d: Float64Array, seg: Segment): void {
+  const a = seg.a;
+  const b = seg.b;
+  const t = seg.t;
   const t2 = t * t;
   const t3 = t2 * t;
   const h00 = 2 * t3 - 3 * t2 + 1;
@@ -99,11 +126,6 @@ function catmullRom(out: Float64Array, d: Float64Array, seg: Segment): void {
   const h11 = (t3 - t2) * seg.h;
   for (let i = 0; i < 3; i++) TS[9 + i] = h00 * d[a + T + i] + h10 * d[a + DT + i] + h01 * d[b + T + i] + h11 * d[b + DT + i];
   for (let i = 0; i < 9; i++) TS[i] = h00 * d[a + S + i] + h10 * d[a + DS + i] + h01 * d[b + S + i] + h11 * d[b + DS + i];
-  slerpArc(QA, d, a + Q, b + Q, a + ARC, seg);
-  slerpArc(QB, d, a + QOUT, b + QIN, a + ARC + 2, seg);
-  outer.t = 2 * t * (1 - t);
-  slerpUnit(QC, QA, QB, outer);
-  compose(out, TS, QC);
 }
 
 /** The parameter of squad's outer slerp, 2t(1 - t). */
@@ -115,6 +137,18 @@ export const KERNELS: Readonly<Record<Mode, Kernel>> = {
   'linear-matrix': linearMatrix,
   'polar-slerp': polarSlerp,
   'catmull-rom': catmullRom,
+};
+
+/**
+ * Kernels by mode for a parameter outside [0, 1] (overshoot): lerps and the
+ * slerp's sine weights extrapolate as they are (the slerp stays on its great
+ * circle: q0·exp(t·log(q0⁻¹q1))); catmull-rom swaps squad for that arc.
+ */
+export const OVERSHOOT_KERNELS: Readonly<Record<Mode, Kernel>> = {
+  'step': step,
+  'linear-matrix': linearMatrix,
+  'polar-slerp': polarSlerp,
+  'catmull-rom': catmullRomOvershoot,
 };
 
 /**

@@ -1,15 +1,22 @@
 // A keyframe timeline: the original framework's sorted set of (frame, 4x4
-// matrix) keys, plus the evaluation of any real-valued frame in any mode.
+// matrix) keys, each with the ease of the segment leaving it (ease.ts), plus
+// the evaluation of any real-valued frame in any mode.
 // Invariants: keys are sorted by strictly increasing integer frame, each
-// matrix affine (last row 0 0 0 1); there is always at least one key
-// (removing the last one is refused); `version` grows on every edit. The keys' decompositions and spline data (keys.ts) are
-// packed once after an edit (on the next evaluation), never per frame.
-// Cost: set/remove O(n) (array insert plus re-packing the keys); evaluate
-// O(1) for sequential playback through a cached cursor, O(log n) after a
-// seek, then one small kernel per mode; no allocation.
+// matrix affine (last row 0 0 0 1), each ease valid (linear by default);
+// there is always at least one key (removing the last one is refused);
+// `version` grows on every edit (once per replaceKeys). The keys'
+// decompositions, spline data and eases (keys.ts) are packed once after an
+// edit (on the next evaluation), never per frame. A timeline whose keys are
+// all linear takes exactly the code path of version 1 (bit-identical output).
+// Cost: set/remove O(n) (array insert plus re-packing the keys); replaceKeys
+// O(n log n); evaluate O(1) for sequential playback through a cached cursor,
+// O(log n) after a seek, then, for an eased key, the bezier solve (a few
+// Newton steps), then one small kernel per mode; no allocation.
 import type { Mode } from './mode';
 import { M, STRIDE, packKeys } from './keys';
-import { KERNELS, type Segment } from './kernels';
+import { KERNELS, OVERSHOOT_KERNELS, type Segment } from './kernels';
+import { type Ease, EASE_BEZIER, EASE_HOLD, EASE_STRIDE, packEases, toEase } from './ease';
+import { bezierEasePrepared } from '../math';
 
 /**
  * A frame held in an object. Hot loops (the engine) pass frames this way:
@@ -20,14 +27,24 @@ export interface FrameRef {
   frame: number;
 }
 
-/** One keyframe as given to a Timeline. */
+/** One keyframe as given to a Timeline; `ease` defaults to linear. */
 export interface KeyInput {
   frame: number;
   matrix: ArrayLike<number>;
+  ease?: Ease;
+}
+
+/** One keyframe as a Timeline hands it out (copies). */
+export interface Key {
+  frame: number;
+  matrix: Float64Array;
+  ease: Ease;
 }
 
 /** Bound once: under Node's CommonJS transform each call through an import binding is a getter call. */
 const kernels = KERNELS;
+const overshoot = OVERSHOOT_KERNELS;
+const ease = bezierEasePrepared;
 const segment: Segment = { a: 0, b: 0, h: 0, t: 0 };
 const at: FrameRef = { frame: 0 };
 
@@ -41,16 +58,23 @@ export class Timeline {
    * Two evaluations with the same held key and no edit give the same matrix.
    */
   heldKey = 0;
-  private readonly keyFrames: number[] = [];
-  private readonly matrices: Float64Array[] = [];
+  private keyFrames: number[] = [];
+  private matrices: Float64Array[] = [];
+  private eases: Ease[] = [];
   private data: Float64Array = new Float64Array(0);
+  /** Packed eases (ease.ts packEases), filled only when some key is eased. */
+  private easeData: Float64Array = new Float64Array(0);
   private cursor = 0;
   private stale = true;
+  /** Whether any key has an ease other than linear (set when packing). */
+  private anyEase = false;
 
-  /** Builds a timeline from at least one key; a repeated frame keeps the last matrix. */
+  /**
+   * Builds a timeline from at least one key (as replaceKeys: a repeated frame
+   * keeps the last one). Throws RangeError for bad keys.
+   */
   constructor(keys: Iterable<KeyInput>) {
-    for (const k of keys) this.set(k.frame, k.matrix);
-    if (this.keyFrames.length === 0) throw new RangeError('a timeline needs at least one keyframe');
+    this.replaceKeys(keys);
     this.version = 0;
   }
 
@@ -73,22 +97,45 @@ export class Timeline {
    * Adds a key at an integer frame, or replaces the matrix of the key already
    * there. Keys are affine transforms: the last row is stored as 0 0 0 1 (so
    * rounding noise from an inverse cannot make a scene file unloadable).
+   * `ease` sets the key's ease; omitted, a new key is linear and a replaced
+   * key keeps its ease. Throws RangeError for a fractional frame, not 16
+   * numbers or a bad ease (and then changes nothing).
    */
-  set(frame: number, matrix: ArrayLike<number>): void {
-    if (!Number.isInteger(frame)) throw new RangeError(`keyframe frames are integers, got ${frame}`);
-    if (matrix.length !== 16) throw new RangeError(`a keyframe matrix has 16 numbers, got ${matrix.length}`);
+  set(frame: number, matrix: ArrayLike<number>, ease?: Ease): void {
+    checkKey(frame, matrix);
+    const e = ease === undefined ? undefined : toEase(ease);
     const i = this.search(frame);
     let m: Float64Array;
     if (i < this.keyFrames.length && this.keyFrames[i] === frame) {
       m = this.matrices[i];
       m.set(matrix);
+      if (e !== undefined) this.eases[i] = e;
     } else {
       m = Float64Array.from(matrix);
       this.keyFrames.splice(i, 0, frame);
       this.matrices.splice(i, 0, m);
+      this.eases.splice(i, 0, e ?? 'linear');
     }
-    m[3] = m[7] = m[11] = 0;
-    m[15] = 1;
+    affine(m);
+    this.edited();
+  }
+
+  /**
+   * Replaces every key at once (for dope-sheet drags and pastes of many keys):
+   * sorts once, a repeated frame keeps the last entry, `version` grows by one.
+   * Throws RangeError (changing nothing) for no keys or any bad key.
+   */
+  replaceKeys(keys: Iterable<KeyInput>): void {
+    const list = Array.from(keys, (k) => {
+      checkKey(k.frame, k.matrix);
+      return { frame: k.frame, matrix: affine(Float64Array.from(k.matrix)), ease: k.ease === undefined ? 'linear' : toEase(k.ease) };
+    });
+    if (list.length === 0) throw new RangeError('a timeline needs at least one keyframe');
+    const order = list.map((_, i) => i).sort((a, b) => list[a].frame - list[b].frame || b - a);
+    const kept = order.filter((i, j) => j === 0 || list[order[j - 1]].frame !== list[i].frame);
+    this.keyFrames = kept.map((i) => list[i].frame);
+    this.matrices = kept.map((i) => list[i].matrix);
+    this.eases = kept.map((i) => list[i].ease);
     this.edited();
   }
 
@@ -99,8 +146,38 @@ export class Timeline {
     if (i >= this.keyFrames.length || this.keyFrames[i] !== frame) return false;
     this.keyFrames.splice(i, 1);
     this.matrices.splice(i, 1);
+    this.eases.splice(i, 1);
     this.edited();
     return true;
+  }
+
+  /** The ease of the key at `frame`, or null when there is no key there. */
+  easeAt(frame: number): Ease | null {
+    const i = this.indexOf(frame);
+    return i >= 0 ? this.eases[i] : null;
+  }
+
+  /**
+   * Sets the ease of the key at `frame`; returns false (changing nothing) when
+   * there is no key there. Throws RangeError for a bad ease.
+   */
+  setEase(frame: number, ease: Ease): boolean {
+    const e = toEase(ease);
+    const i = this.indexOf(frame);
+    if (i < 0) return false;
+    this.eases[i] = e;
+    this.edited();
+    return true;
+  }
+
+  /** Every key in frame order, as copies: { frame, matrix, ease }. */
+  keys(): Key[] {
+    return this.keyFrames.map((frame, i) => ({ frame, matrix: new Float64Array(this.matrices[i]), ease: this.eases[i] }));
+  }
+
+  /** Whether any key has an ease other than linear (a version 2 scene). */
+  get eased(): boolean {
+    return this.eases.some((e) => e !== 'linear');
   }
 
   /** The key frames in increasing order (a new array). */
@@ -156,8 +233,22 @@ export class Timeline {
     segment.b = segment.a + STRIDE;
     segment.h = frames[k + 1] - frames[k];
     segment.t = (frame - frames[k]) / segment.h;
+    if (this.anyEase && mode !== 'step') return this.evaluateEased(out, k, mode);
     kernels[mode](out, this.data, segment);
     this.heldKey = mode === 'step' ? k : -1;
+    return out;
+  }
+
+  /** The segment leaving key k (set up in `segment`) under key k's ease. */
+  private evaluateEased(out: Float64Array, k: number, mode: Mode): Float64Array {
+    const e = this.easeData;
+    const o = k * EASE_STRIDE;
+    const kind = e[o];
+    if (kind === EASE_HOLD) return this.hold(out, k);
+    if (kind === EASE_BEZIER) segment.t = ease(e, o + 1, segment.t);
+    const t = segment.t;
+    (t >= 0 && t <= 1 ? kernels : overshoot)[mode](out, this.data, segment);
+    this.heldKey = -1;
     return out;
   }
 
@@ -211,6 +302,21 @@ export class Timeline {
 
   private prepare(): void {
     this.data = packKeys(this.data, this.keyFrames, this.matrices);
+    this.anyEase = this.eased;
+    if (this.anyEase) this.easeData = packEases(this.easeData, this.eases);
     this.stale = false;
   }
+}
+
+/** Throws RangeError unless the frame is an integer and the matrix has 16 numbers. */
+function checkKey(frame: number, matrix: ArrayLike<number>): void {
+  if (!Number.isInteger(frame)) throw new RangeError(`keyframe frames are integers, got ${frame}`);
+  if (matrix.length !== 16) throw new RangeError(`a keyframe matrix has 16 numbers, got ${matrix.length}`);
+}
+
+/** Stores the last row as 0 0 0 1; returns m. */
+function affine(m: Float64Array): Float64Array {
+  m[3] = m[7] = m[11] = 0;
+  m[15] = 1;
+  return m;
 }

@@ -3,7 +3,10 @@
 // input u is mapped by solving x(s) = u for the curve parameter s and
 // returning y(s). Curves are stored as six polynomial coefficients,
 //   x(s) = ((ax·s + bx)·s + cx)·s,  y(s) = ((ay·s + by)·s + cy)·s,
-// at an offset in any number array (so key data packs them in place).
+// at an offset in any number array (so key data packs them in place); the
+// prepared form adds a table of s and ds/du at u = j/16, from which a cubic
+// Hermite guess and one Newton step usually finish the solve (for per-frame
+// use: about a quarter of the plain solver's cost).
 // Invariants: with x1, x2 in [0, 1], x(s) is non-decreasing on [0, 1] (its
 // derivative is a non-negative quadratic there), so the root is bracketed
 // and unique up to flat spots; the solver keeps the bracket [lo, hi] and
@@ -12,9 +15,12 @@
 // (|y'| <= 9 for y1, y2 in [-1, 2]), except where x(s) is so flat that
 // rounding in x alone moves y by more (|dy/du|·1e-16 > 1e-9: within ~1e-14
 // of u = 1 on curves with x2 ~ 1, or at an inner flat spot, x1 = 1, x2 = 0).
-// u <= 0 gives exactly 0, u >= 1 exactly 1.
-// Cost: a handful of Newton steps (about 6 multiply-adds each) for usual
-// curves, at most BEZIER_MAX_ITERATIONS; no allocation.
+// The prepared path accepts its Newton step only when a second residual
+// shows the step below the same tolerance, else it runs the bracketed loop
+// inside the table interval. u <= 0 gives exactly 0, u >= 1 exactly 1.
+// Cost: plain solve about 4-5 Newton steps (~6 multiply-adds and a division
+// each) for the presets, at most BEZIER_MAX_ITERATIONS; prepared: a table
+// lookup, one Newton step and one more residual; no allocation.
 
 /** Numbers a curve takes in a coefficient array. */
 export const BEZIER_COEFFICIENTS = 6;
@@ -59,10 +65,12 @@ export function bezierY(c: ArrayLike<number>, o: number, s: number): number {
 export function bezierSolve(c: ArrayLike<number>, o: number, u: number): number {
   if (!(u > 0)) return 0;
   if (u >= 1) return 1;
+  return solveIn(c, o, u, 0, 1, u);
+}
+
+/** The bracketed Newton / bisection loop from s, for a root in [lo, hi]. */
+function solveIn(c: ArrayLike<number>, o: number, u: number, lo: number, hi: number, s: number): number {
   const ax = c[o], bx = c[o + 1], cx = c[o + 2];
-  let lo = 0;
-  let hi = 1;
-  let s = u;
   for (let i = 0; i < BEZIER_MAX_ITERATIONS; i++) {
     const x = ((ax * s + bx) * s + cx) * s - u;
     if (x === 0) return s;
@@ -83,6 +91,63 @@ export function bezierEase(c: ArrayLike<number>, o: number, u: number): number {
   if (u >= 1) return 1;
   const s = bezierSolve(c, o, u);
   return ((c[o + 3] * s + c[o + 4]) * s + c[o + 5]) * s;
+}
+
+/** Intervals of the prepared table (u = j / 16). */
+export const BEZIER_TABLE_INTERVALS = 16;
+/** Numbers a prepared curve takes: the coefficients, then s and ds/du·(1/16) at each of the 17 nodes. */
+export const BEZIER_PREPARED = BEZIER_COEFFICIENTS + 2 * (BEZIER_TABLE_INTERVALS + 1);
+const N = BEZIER_TABLE_INTERVALS;
+/** The prepared path's Newton step must be this small for its derivative to stand for the root's. */
+const GUESS_STEP = 1e-6;
+
+/**
+ * Writes the prepared curve (coefficients, then the table of s and the
+ * slope ds/du, scaled by the interval 1/16, at u = j/16) at out[o..o + 40)
+ * and returns out. A node where x is flat (slope unbounded) gets the
+ * neighbouring secant instead; such intervals fall back to the loop.
+ */
+export function bezierPrepare<T extends { [i: number]: number }>(out: T, o: number, x1: number, y1: number, x2: number, y2: number): T {
+  bezierCoefficients(out, o, x1, y1, x2, y2);
+  const c = [out[o], out[o + 1], out[o + 2]];
+  const nodes = Array.from({ length: N + 1 }, (_, j) => bezierSolve(c, 0, j / N));
+  for (let j = 0; j <= N; j++) {
+    const s = nodes[j];
+    const dx = (3 * c[0] * s + 2 * c[1]) * s + c[2];
+    const secant = (nodes[Math.min(N, j + 1)] - nodes[Math.max(0, j - 1)]) / (Math.min(N, j + 1) - Math.max(0, j - 1));
+    out[o + BEZIER_COEFFICIENTS + 2 * j] = s;
+    out[o + BEZIER_COEFFICIENTS + 2 * j + 1] = dx > 1e-6 ? 1 / (dx * N) : secant;
+  }
+  return out;
+}
+
+/**
+ * bezierEase for a prepared curve at c[o..]: a cubic Hermite guess from the
+ * table, one Newton step, accepted when the next residual's step is below
+ * BEZIER_S_TOLERANCE; otherwise the bracketed loop inside the table interval.
+ */
+export function bezierEasePrepared(c: ArrayLike<number>, o: number, u: number): number {
+  if (!(u > 0)) return 0;
+  if (u >= 1) return 1;
+  const ax = c[o], bx = c[o + 1], cx = c[o + 2];
+  const f = u * N;
+  const j = Math.floor(f);
+  const t = f - j;
+  const p = o + BEZIER_COEFFICIENTS + 2 * j;
+  const lo = c[p], hi = c[p + 2];
+  const t2 = t * t, t3 = t2 * t;
+  let s = (2 * t3 - 3 * t2 + 1) * lo + (t3 - 2 * t2 + t) * c[p + 1] + (3 * t2 - 2 * t3) * hi + (t3 - t2) * c[p + 3];
+  if (!(s >= lo)) s = lo;
+  if (!(s <= hi)) s = hi;
+  const inv = 1 / ((3 * ax * s + 2 * bx) * s + cx);
+  const s1 = s - (((ax * s + bx) * s + cx) * s - u) * inv;
+  const step = (((ax * s1 + bx) * s1 + cx) * s1 - u) * inv;
+  const d = s1 - s;
+  let root = s1 - step;
+  if (!(step < BEZIER_S_TOLERANCE && step > -BEZIER_S_TOLERANCE && d < GUESS_STEP && d > -GUESS_STEP && root >= 0 && root <= 1)) {
+    root = solveIn(c, o, u, Math.max(0, lo - 1e-9), Math.min(1, hi + 1e-9), s);
+  }
+  return ((c[o + 3] * root + c[o + 4]) * root + c[o + 5]) * root;
 }
 
 const scratch = new Float64Array(BEZIER_COEFFICIENTS);

@@ -5,7 +5,8 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
-  BEZIER_COEFFICIENTS, bezierCoefficients, bezierEase, bezierSolve, bezierX, bezierY, cubicBezier,
+  BEZIER_COEFFICIENTS, BEZIER_PREPARED, bezierCoefficients, bezierEase, bezierEasePrepared, bezierPrepare, bezierSolve, bezierX, bezierY,
+  cubicBezier,
 } from '../../src/math/index';
 
 /** Bernstein form of one coordinate (control values p1, p2; ends 0 and 1). */
@@ -136,5 +137,48 @@ describe('bezierSolve and bezierEase', () => {
     bezierCoefficients(c, 4, 0.42, 0, 0.58, 1);
     expect(bezierEase(c, 4, 0.5)).toBeCloseTo(0.5, 15);
     expect(Math.abs(bezierEase(c, 4, 0.25) - 0.12916193104731981164)).toBeLessThan(1e-12);
+  });
+});
+
+describe('bezierPrepare and bezierEasePrepared', () => {
+  const prepared = (x1: number, y1: number, x2: number, y2: number) => bezierPrepare(new Float64Array(BEZIER_PREPARED), 0, x1, y1, x2, y2);
+
+  it('writes the coefficients and a table of s at u = j/16, returning out', () => {
+    const out = new Float64Array(3 + BEZIER_PREPARED);
+    expect(bezierPrepare(out, 3, 0.42, 0, 0.58, 1)).toBe(out);
+    expect(Array.from(out.subarray(3, 9))).toEqual(Array.from(coefficients(0.42, 0, 0.58, 1)));
+    expect(BEZIER_PREPARED).toBe(6 + 2 * 17);
+    expect([out[3 + 6], out[3 + 6 + 16], out[3 + 6 + 32]]).toEqual([0, 0.5, 1]);
+  });
+
+  it('agrees with an independent bisection to 1e-9 (where rounding in x allows it)', () => {
+    fc.assert(fc.property(curve, unit, ([x1, y1, x2, y2], u) => {
+      const got = bezierEasePrepared(prepared(x1, y1, x2, y2), 0, u);
+      expect(Math.abs(got - reference(x1, y1, x2, y2, u))).toBeLessThan(tolerance(x1, y1, x2, y2, u));
+    }), { numRuns: 3000 });
+  });
+
+  it('agrees with the plain solver to 1e-10 on the presets and steep curves, on a fine grid', () => {
+    const curves = [[0.25, 0.1, 0.25, 1], [0.42, 0, 1, 1], [0, 0, 0.58, 1], [0.42, 0, 0.58, 1], [0, 2, 1, -1], [0.9, -1, 0.1, 2], [0.3, -0.4, 0.6, 1.5]];
+    for (const [x1, y1, x2, y2] of curves) {
+      const c = prepared(x1, y1, x2, y2);
+      for (let i = 1; i < 4096; i++) {
+        const u = i / 4096 + 1e-7;
+        expect(Math.abs(bezierEasePrepared(c, 0, u) - bezierEase(c, 0, u))).toBeLessThan(1e-10);
+      }
+    }
+  });
+
+  it('endpoints are exact; table nodes and the inner flat spot work', () => {
+    fc.assert(fc.property(curve, ([x1, y1, x2, y2]) => {
+      const c = prepared(x1, y1, x2, y2);
+      expect([bezierEasePrepared(c, 0, 0), bezierEasePrepared(c, 0, 1), bezierEasePrepared(c, 0, -1), bezierEasePrepared(c, 0, 2)]).toEqual([0, 1, 0, 1]);
+      for (let j = 1; j < 16; j++) {
+        const u = j / 16;
+        expect(Math.abs(bezierEasePrepared(c, 0, u) - reference(x1, y1, x2, y2, u))).toBeLessThan(tolerance(x1, y1, x2, y2, u));
+      }
+    }), { numRuns: 300 });
+    const flat = prepared(1, 2, 0, -1);
+    for (const u of [0.4999, 0.5001, 0.49, 0.51]) expect(Math.abs(bezierEasePrepared(flat, 0, u) - reference(1, 2, 0, -1, u))).toBeLessThan(1e-9);
   });
 });

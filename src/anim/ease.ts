@@ -1,0 +1,142 @@
+// Per-key easing (design.md 3.6): the values a key's `ease` may take, their
+// checks, and what they mean as a timing curve. An ease shapes the segment
+// that LEAVES its key: `linear` (the default) keeps u = (f - f0)/(f1 - f0);
+// `hold` keeps the key's own matrix until the next key; the CSS presets and
+// custom [x1, y1, x2, y2] curves (x in [0, 1], y in [-1, 2]) map u through
+// cubic-bezier (math/bezier.ts). The spatial path of each mode is unchanged.
+// Invariants: an Ease held by a Timeline is a string preset or a frozen
+// 4-tuple of finite numbers in range (toEase copies and freezes).
+// Packed eases (packEases): EASE_STRIDE numbers per key, the kind then, for
+// a bezier, the prepared curve (math/bezier.ts: coefficients and the guess
+// table), so that evaluation is a table lookup and about one Newton step.
+// Cost: checks O(1); packing O(keys) (17 solves per bezier key); applyEase
+// a few Newton steps, no allocation.
+import { BEZIER_PREPARED, bezierPrepare, cubicBezier } from '../math';
+
+/** The named eases. */
+export type EasePreset = 'linear' | 'hold' | 'ease' | 'ease-in' | 'ease-out' | 'ease-in-out';
+/** A custom cubic-bezier timing curve [x1, y1, x2, y2]. */
+export type EaseCurve = readonly [number, number, number, number];
+/** A key's ease: a preset name or a custom curve. */
+export type Ease = EasePreset | EaseCurve;
+
+/** Every preset, in the order the studio lists them (design.md 3.10). */
+export const EASE_PRESETS: readonly EasePreset[] = ['linear', 'ease', 'ease-in', 'ease-out', 'ease-in-out', 'hold'];
+
+/** The ease of a key that names none (version 1 behaviour). */
+export const DEFAULT_EASE: Ease = 'linear';
+
+/** The CSS presets' control points (CSS Easing Functions Level 1). */
+export const CSS_EASES: Readonly<Record<'ease' | 'ease-in' | 'ease-out' | 'ease-in-out', EaseCurve>> = Object.freeze({
+  'ease': Object.freeze([0.25, 0.1, 0.25, 1] as const),
+  'ease-in': Object.freeze([0.42, 0, 1, 1] as const),
+  'ease-out': Object.freeze([0, 0, 0.58, 1] as const),
+  'ease-in-out': Object.freeze([0.42, 0, 0.58, 1] as const),
+});
+
+/** Allowed ranges of a curve's x1, x2 and y1, y2. */
+export const EASE_X_RANGE: readonly [number, number] = [0, 1];
+export const EASE_Y_RANGE: readonly [number, number] = [-1, 2];
+
+/** What an ease may be, in words (for error messages). */
+export const EASE_WHAT = `one of ${EASE_PRESETS.join(', ')}, or [x1, y1, x2, y2]`;
+/** What a custom curve must be, in words. */
+export const CURVE_WHAT = '[x1, y1, x2, y2] with x1, x2 in [0, 1] and y1, y2 in [-1, 2]';
+
+const CURVE_NAMES = ['x1', 'y1', 'x2', 'y2'];
+
+/** Packed ease kinds (keys.ts): the segment is linear, held, or a bezier curve. */
+export const EASE_LINEAR = 0;
+export const EASE_HOLD = 1;
+export const EASE_BEZIER = 2;
+
+/** Numbers per key in packed eases: the kind, then the prepared curve. */
+export const EASE_STRIDE = 1 + BEZIER_PREPARED;
+
+/**
+ * Packs one entry per key into `out` (resized when needed) and returns it:
+ * at k·EASE_STRIDE the kind, from k·EASE_STRIDE + 1 the prepared curve of a
+ * bezier ease (zeros otherwise).
+ */
+export function packEases(out: Float64Array, eases: readonly Ease[]): Float64Array {
+  const n = eases.length;
+  const data = out.length === n * EASE_STRIDE ? out : new Float64Array(n * EASE_STRIDE);
+  data.fill(0);
+  for (let k = 0; k < n; k++) {
+    const o = k * EASE_STRIDE;
+    const c = easeCurve(eases[k]);
+    data[o] = easeKind(eases[k]);
+    if (c) bezierPrepare(data, o + 1, c[0], c[1], c[2], c[3]);
+  }
+  return data;
+}
+
+/** Whether `v` is a preset name. */
+export function isEasePreset(v: unknown): v is EasePreset {
+  return typeof v === 'string' && (EASE_PRESETS as readonly string[]).includes(v);
+}
+
+/**
+ * What is wrong with `v` as an ease, in words (no path), or null when it is
+ * one. Covers strings and arrays; other values get "expected ..., got a TYPE".
+ */
+export function easeProblem(v: unknown): string | null {
+  if (typeof v === 'string') return isEasePreset(v) ? null : `unknown ease "${v}"; expected ${EASE_WHAT}`;
+  if (!Array.isArray(v)) return `expected ${EASE_WHAT}, got ${v === null ? 'null' : typeof v}`;
+  if (v.length !== 4) return `expected ${CURVE_WHAT}, got ${v.length} numbers`;
+  for (let i = 0; i < 4; i++) {
+    const x = v[i];
+    if (typeof x !== 'number' || !Number.isFinite(x)) return `expected ${CURVE_WHAT}, element ${i} is not a finite number`;
+  }
+  return curveRangeProblem(v as number[]);
+}
+
+/** The first coordinate of four finite numbers outside its range, in words, or null. */
+export function curveRangeProblem(v: readonly number[]): string | null {
+  for (let i = 0; i < 4; i++) {
+    const [lo, hi] = i % 2 === 0 ? EASE_X_RANGE : EASE_Y_RANGE;
+    if (!(v[i] >= lo && v[i] <= hi)) return `${CURVE_NAMES[i]} (element ${i}) must be between ${lo} and ${hi}, got ${v[i]}`;
+  }
+  return null;
+}
+
+/** Whether `v` is a valid ease. */
+export function isEase(v: unknown): v is Ease {
+  return easeProblem(v) === null;
+}
+
+/** A valid ease as a Timeline keeps it (curves copied and frozen); throws RangeError for an invalid one. */
+export function toEase(v: Ease): Ease {
+  const problem = easeProblem(v);
+  if (problem !== null) throw new RangeError(`bad ease: ${problem}`);
+  return typeof v === 'string' ? v : (Object.freeze([v[0], v[1], v[2], v[3]]) as EaseCurve);
+}
+
+/** Whether two eases are the same (same preset, or equal numbers). */
+export function sameEase(a: Ease, b: Ease): boolean {
+  if (typeof a === 'string' || typeof b === 'string') return a === b;
+  return a[0] === b[0] && a[1] === b[1] && a[2] === b[2] && a[3] === b[3];
+}
+
+/** The control points of a bezier ease (a CSS preset or a curve), or null for linear and hold. */
+export function easeCurve(e: Ease): EaseCurve | null {
+  if (typeof e !== 'string') return e;
+  return e === 'linear' || e === 'hold' ? null : CSS_EASES[e];
+}
+
+/** The packed kind of an ease (EASE_LINEAR, EASE_HOLD or EASE_BEZIER). */
+export function easeKind(e: Ease): number {
+  return e === 'linear' ? EASE_LINEAR : e === 'hold' ? EASE_HOLD : EASE_BEZIER;
+}
+
+/**
+ * The eased parameter for u in [0, 1] (the graph editor's timing curve):
+ * u for linear, 0 before the segment's end for hold (1 at u = 1), the
+ * bezier's y otherwise (which may leave [0, 1]: overshoot).
+ */
+export function applyEase(e: Ease, u: number): number {
+  if (e === 'linear') return u;
+  if (e === 'hold') return u >= 1 ? 1 : 0;
+  const c = typeof e === 'string' ? CSS_EASES[e] : e;
+  return cubicBezier(c[0], c[1], c[2], c[3], u);
+}
