@@ -6,5 +6,9 @@ export {
   type Ease, type EasePreset, type EaseCurve, EASE_PRESETS, DEFAULT_EASE, CSS_EASES, EASE_X_RANGE, EASE_Y_RANGE, EASE_WHAT, CURVE_WHAT,
   isEase, isEasePreset, easeProblem, curveRangeProblem, toEase, sameEase, easeCurve, applyEase,
 } from './ease';
+export {
+  type LoopMode, type PlaySpec, type Playhead, type TimingFields, LOOP_MODES, DEFAULT_LOOP, DEFAULT_SPEED, isLoopMode,
+  playBounds, playSpec, homeFrame, endFrame, stepFrame, playStart, playhead, PlaySequencer,
+} from './clock';
 export { Engine, type EngineNode, type EngineOptions, type ChangeListener } from './engine';
 export { graphOrder, multiplyAffine, type GraphOrder } from './graph';
