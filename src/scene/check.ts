@@ -106,17 +106,26 @@ export class Checker {
     return [values[0], values[1], values[2]];
   }
 
-  /** Reports every key of `obj` not in `allowed`, suggesting a near spelling. */
-  knownKeys(obj: JsonObject, path: readonly PathStep[], allowed: readonly string[]): void {
+  /**
+   * Reports every key of `obj` not in `allowed`, suggesting a near spelling;
+   * keys in `newer` (fields of scene file version 2 read in a version 1 file)
+   * are reported as needing version 2.
+   */
+  knownKeys(obj: JsonObject, path: readonly PathStep[], allowed: readonly string[], newer: readonly string[] = []): void {
     for (const key of obj.keys()) {
       if (allowed.includes(key)) continue;
+      if (newer.includes(key)) {
+        this.add([...path, key], 'a version 2 field, but the file says "version": 1; set "version": 2 to use it');
+        continue;
+      }
       const near = allowed.find((a) => editDistance(a.toLowerCase(), key.toLowerCase()) <= 2);
       const hint = near ? `did you mean "${near}"?` : `expected one of ${allowed.join(', ')}`;
       this.add([...path, key], `unknown field; ${hint}`);
     }
   }
 
-  private numbers(v: Json | undefined, path: readonly PathStep[], what: string, count: number): number[] | undefined {
+  /** `count` finite numbers, or undefined; `what` describes the whole value. */
+  numbers(v: Json | undefined, path: readonly PathStep[], what: string, count: number): number[] | undefined {
     if (!Array.isArray(v)) return this.expected(path, what, v);
     if (v.length !== count) return this.fail(path, `expected ${what}, got ${v.length}`);
     const bad = v.findIndex((x) => typeof x !== 'number' || !Number.isFinite(x));

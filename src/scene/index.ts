@@ -1,9 +1,9 @@
-// The scene layer's public surface: the runtime model, version 1 validation
+// The scene layer's public surface: the runtime model, version 1 and 2 validation
 // and loading, canonical saving, the OBJ reader and the engine bridge.
 // Pure TypeScript (no DOM, no Node modules); see docs/scene-format.md.
 export { parseScene, formatErrors, type SceneResult } from './load';
 export type { SceneError } from './check';
-export { serializeScene } from './serialize';
+export { serializeScene, sceneVersion } from './serialize';
 export { createEngine, cloneScene, cloneTimeline, resolveMesh, type MeshSource } from './runtime';
 export { parseObj, type MeshData, type ObjResult } from './obj';
 export {

@@ -1,4 +1,4 @@
-// parseScene: text of a version 1 scene file -> the runtime Scene, or every
+// parseScene: text of a version 1 or 2 scene file -> the runtime Scene, or every
 // problem found, each at its JSON path. formatErrors turns problems into the
 // `FILE: path: message` lines the studio and the bake command print.
 // Invariants: never throws on any input; a failed parse returns errors and
@@ -35,7 +35,7 @@ export function parseScene(text: string, fileName: string): SceneResult {
     return { ok: false, errors: c.errors };
   }
   if (!readHeader(c, root)) return { ok: false, errors: c.errors };
-  const scene = readBody(c, root, fileName);
+  const scene = readBody(c, root, fileName, root.get('version') as number);
   return scene && c.errors.length === 0 ? { ok: true, scene } : { ok: false, errors: c.errors };
 }
 
@@ -60,15 +60,15 @@ function readHeader(c: Checker, root: JsonObject): boolean {
   return c.errors.length === before;
 }
 
-function readBody(c: Checker, root: JsonObject, fileName: string): Scene | undefined {
+function readBody(c: Checker, root: JsonObject, fileName: string, version: number): Scene | undefined {
   c.knownKeys(root, [], ROOT_KEYS);
   const name = root.has('name') ? c.string(root.get('name'), ['name']) : defaultName(fileName);
-  const timeline = readTimeline(c, root.get('timeline'));
+  const timeline = readTimeline(c, root.get('timeline'), version);
   const background = root.has('background') ? c.color(root.get('background'), ['background']) : [...DEFAULTS.background];
   const meshes = eachEntry(c, root.get('meshes'), 'meshes', (o, p) => readMesh(c, o, p), () => ({}));
   const materials = eachEntry(c, root.get('materials'), 'materials', (o, p) => readMaterial(c, o, p), () => ({}));
   if (!root.has('objects')) c.expected(['objects'], 'an array of objects', undefined);
-  const objects = eachEntry(c, root.get('objects'), 'objects', (o, p) => readObject(c, o, p), (): ObjectDraft => ({ keys: [] }));
+  const objects = eachEntry(c, root.get('objects'), 'objects', (o, p) => readObject(c, o, p, version), (): ObjectDraft => ({ keys: [] }));
   const cameras = eachEntry(c, root.get('cameras'), 'cameras', (o, p) => readCamera(c, o, p), () => ({}));
   const lights = eachEntry(c, root.get('lights'), 'lights', (o, p) => readLight(c, o, p), () => ({}));
   checkReferences(c, { meshes, materials, objects, cameras, lights });

@@ -3,15 +3,20 @@
 // Invariants (kept by parseScene; the studio must keep them when it edits):
 // names unique per kind, parents/meshes/materials name existing entries,
 // no parent cycles, matrices are 16 finite numbers with last row 0 0 0 1,
-// colours are 3 numbers in [0, 1], timeline.start < timeline.end (integers).
+// colours are 3 numbers in [0, 1], timeline.start < timeline.end (integers),
+// a play range lies within them (integers, from < to), speed is non-zero.
 // Cost: data only.
 import type { Mode } from '../anim/mode';
 import type { Timeline } from '../anim/timeline';
+import type { LoopMode } from '../anim/clock';
 
 /** The value of the file's `format` field. */
 export const FORMAT = 'inbetween-scene';
-/** Versions this build reads; it writes the last one. */
-export const SUPPORTED_VERSIONS: readonly number[] = [1];
+/**
+ * Versions this build reads. It writes 1 for a scene that uses no version 2
+ * field (so version 1 files re-save byte for byte) and 2 otherwise.
+ */
+export const SUPPORTED_VERSIONS: readonly number[] = [1, 2];
 /** Meshes every scene has without declaring them. */
 export const BUILTIN_MESHES = ['Cube', 'Sphere', 'Cylinder', 'Plane', 'Torus'] as const;
 /** A built-in mesh's name. */
@@ -26,12 +31,21 @@ export type Color = [number, number, number];
 /** A point or direction. */
 export type Vec3 = [number, number, number];
 
-/** Playback range (inclusive integer frames), rate and scene-wide interpolation. */
+/**
+ * Playback range (inclusive integer frames), rate and scene-wide
+ * interpolation; and the version 2 timing fields (design.md 3.6), optional so
+ * that a version 1 scene is written without them: absent `loop` is "loop",
+ * absent `speed` is 1, absent or null `playRange` is no play range. parseScene
+ * always fills all three.
+ */
 export interface SceneTimeline {
   fps: number;
   start: number;
   end: number;
   interpolation: Mode;
+  loop?: LoopMode;
+  speed?: number;
+  playRange?: [number, number] | null;
 }
 
 /** A declared mesh: exactly one of `obj` (Wavefront OBJ text) and `primitive` is non-null. */
@@ -83,7 +97,7 @@ export interface Light {
   intensity: number;
 }
 
-/** A whole scene (file format version 1). */
+/** A whole scene (file format version 1 or 2). */
 export interface Scene {
   name: string;
   timeline: SceneTimeline;

@@ -6,7 +6,7 @@
 // version on the next update). Cost: O(objects) (+ OBJ parsing in resolveMesh).
 import { Engine } from '../anim/engine';
 import { Timeline } from '../anim/timeline';
-import { type Primitive, type Scene, BUILTIN_MESHES } from './model';
+import { type Primitive, type Scene, type SceneTimeline, BUILTIN_MESHES } from './model';
 import { type MeshData, parseObj } from './obj';
 
 /**
@@ -31,7 +31,7 @@ export function createEngine(scene: Scene): Engine {
 export function cloneScene(scene: Scene): Scene {
   return {
     name: scene.name,
-    timeline: { ...scene.timeline },
+    timeline: cloneSceneTimeline(scene.timeline),
     background: [...scene.background],
     meshes: scene.meshes.map((m) => ({ ...m })),
     materials: scene.materials.map((m) => ({ ...m, color: [...m.color] })),
@@ -45,9 +45,16 @@ export function cloneScene(scene: Scene): Scene {
   };
 }
 
-/** A new Timeline holding the same keys. */
+/** A new Timeline holding the same keys (matrices and eases). */
 export function cloneTimeline(timeline: Timeline): Timeline {
-  return new Timeline(timeline.frames().map((frame) => ({ frame, matrix: timeline.matrixAt(frame) as Float64Array })));
+  return new Timeline(timeline.keys());
+}
+
+/** A copy of the scene's timeline settings (the play range array copied too). */
+function cloneSceneTimeline(t: SceneTimeline): SceneTimeline {
+  const copy = { ...t };
+  if (t.playRange) copy.playRange = [t.playRange[0], t.playRange[1]];
+  return copy;
 }
 
 /** Where a mesh name's geometry comes from: a primitive to generate, or parsed OBJ data. */

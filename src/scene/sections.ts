@@ -1,5 +1,6 @@
-// Readers for each part of a version 1 scene file (timeline, meshes,
-// materials, objects with keyframes, cameras, lights). Each returns drafts
+// Readers for each part of a scene file (timeline, meshes, materials,
+// objects with keyframes, cameras, lights); the version 2 timing fields are
+// read by timing.ts. Each returns drafts
 // of what it could read and records every problem it sees in the Checker;
 // cross-references between parts are checked afterwards (references.ts).
 // Invariants: a draft's fields are set only when valid; nothing here builds
@@ -8,6 +9,8 @@ import { MODES, type Mode } from '../anim/mode';
 import type { Checker } from './check';
 import type { Json, JsonObject, PathStep } from './json';
 import { parseObj } from './obj';
+import { V2_KEYFRAME_KEYS, V2_TIMELINE_KEYS, readEase, readLoop, readPlayRange, readSpeed } from './timing';
+import type { Ease } from '../anim/ease';
 import { type Camera, type Light, type Material, type MeshDecl, PRIMITIVES, type SceneTimeline, DEFAULTS } from './model';
 
 /** An object as read, before its references are checked. */
@@ -17,26 +20,45 @@ export interface ObjectDraft {
   mesh?: string | null;
   material?: string | null;
   matrix?: Float64Array;
-  keys: { frame: number; matrix: Float64Array }[];
+  keys: { frame: number; matrix: Float64Array; ease?: Ease }[];
   interpolation?: Mode | null;
 }
 
-/** Reads `timeline`; absent fields take their defaults. */
-export function readTimeline(c: Checker, v: Json | undefined): SceneTimeline {
-  const tl: SceneTimeline = { fps: DEFAULTS.fps, start: DEFAULTS.start, end: DEFAULTS.end, interpolation: DEFAULTS.interpolation };
+/** Reads `timeline`; absent fields take their defaults (version 2 fields only in a version 2 file). */
+export function readTimeline(c: Checker, v: Json | undefined, version: number): SceneTimeline {
+  const tl: SceneTimeline = {
+    fps: DEFAULTS.fps, start: DEFAULTS.start, end: DEFAULTS.end, interpolation: DEFAULTS.interpolation, loop: 'loop', speed: 1, playRange: null,
+  };
   if (v === undefined) return tl;
   const obj = c.object(v, ['timeline']);
   if (!obj) return tl;
-  c.knownKeys(obj, ['timeline'], ['fps', 'start', 'end', 'interpolation']);
+  const v1 = ['fps', 'start', 'end', 'interpolation'];
+  if (version >= 2) c.knownKeys(obj, ['timeline'], [...v1, ...V2_TIMELINE_KEYS]);
+  else c.knownKeys(obj, ['timeline'], v1, V2_TIMELINE_KEYS);
   const fps = obj.has('fps') ? c.number(obj.get('fps'), ['timeline', 'fps'], 'a positive number of frames per second', (x) => x > 0) : tl.fps;
   const start = obj.has('start') ? c.integer(obj.get('start'), ['timeline', 'start']) : tl.start;
   const end = obj.has('end') ? c.integer(obj.get('end'), ['timeline', 'end']) : tl.end;
   const mode = obj.has('interpolation') ? c.choice(obj.get('interpolation'), ['timeline', 'interpolation'], 'interpolation', MODES) : tl.interpolation;
+  let ordered = true;
   if (start !== undefined && end !== undefined && !(end > start)) {
     const what = end === start ? 'the range is empty' : 'the range is inverted';
     c.add(['timeline', obj.has('end') ? 'end' : 'start'], `${what}: end (${end}) must be greater than start (${start})`);
+    ordered = false;
   }
-  return { fps: fps ?? tl.fps, start: start ?? tl.start, end: end ?? tl.end, interpolation: mode ?? tl.interpolation };
+  const timing = version >= 2 ? readTiming(c, obj, ordered ? start : undefined, ordered ? end : undefined) : {};
+  return {
+    fps: fps ?? tl.fps, start: start ?? tl.start, end: end ?? tl.end, interpolation: mode ?? tl.interpolation,
+    loop: timing.loop ?? tl.loop, speed: timing.speed ?? tl.speed, playRange: timing.playRange ?? tl.playRange,
+  };
+}
+
+/** The version 2 fields of `timeline`, those present and valid. */
+function readTiming(c: Checker, obj: JsonObject, start: number | undefined, end: number | undefined): Partial<SceneTimeline> {
+  return {
+    loop: obj.has('loop') ? readLoop(c, obj.get('loop'), ['timeline', 'loop']) : undefined,
+    speed: obj.has('speed') ? readSpeed(c, obj.get('speed'), ['timeline', 'speed']) : undefined,
+    playRange: obj.has('playRange') ? readPlayRange(c, obj.get('playRange'), ['timeline', 'playRange'], start, end) : undefined,
+  };
 }
 
 /**
@@ -84,8 +106,8 @@ export function readMaterial(c: Checker, o: JsonObject, path: PathStep[]): Parti
 
 const OBJECT_KEYS = ['name', 'parent', 'mesh', 'material', 'matrix', 'keyframes', 'interpolation'];
 
-/** Reads one object and its keyframes. */
-export function readObject(c: Checker, o: JsonObject, path: PathStep[]): ObjectDraft {
+/** Reads one object and its keyframes (with eases in a version 2 file). */
+export function readObject(c: Checker, o: JsonObject, path: PathStep[], version: number): ObjectDraft {
   c.knownKeys(o, path, OBJECT_KEYS);
   const draft: ObjectDraft = {
     name: c.name(o.get('name'), [...path, 'name']),
@@ -93,7 +115,7 @@ export function readObject(c: Checker, o: JsonObject, path: PathStep[]): ObjectD
     mesh: c.nullableName(o.get('mesh'), [...path, 'mesh']),
     material: c.nullableName(o.get('material'), [...path, 'material'], null),
     matrix: c.matrix(o.get('matrix'), [...path, 'matrix']),
-    keys: readKeyframes(c, o.get('keyframes'), [...path, 'keyframes']),
+    keys: readKeyframes(c, o.get('keyframes'), [...path, 'keyframes'], version),
     interpolation: null,
   };
   const mode = o.get('interpolation');
@@ -103,7 +125,7 @@ export function readObject(c: Checker, o: JsonObject, path: PathStep[]): ObjectD
   return draft;
 }
 
-function readKeyframes(c: Checker, v: Json | undefined, path: PathStep[]): ObjectDraft['keys'] {
+function readKeyframes(c: Checker, v: Json | undefined, path: PathStep[], version: number): ObjectDraft['keys'] {
   if (v === undefined) return [];
   const list = c.array(v, path, 'an array of keyframes');
   if (!list) return [];
@@ -112,9 +134,11 @@ function readKeyframes(c: Checker, v: Json | undefined, path: PathStep[]): Objec
   list.forEach((item, i) => {
     const o = c.object(item, [...path, i]);
     if (!o) return;
-    c.knownKeys(o, [...path, i], ['frame', 'matrix']);
+    if (version >= 2) c.knownKeys(o, [...path, i], ['frame', 'matrix', ...V2_KEYFRAME_KEYS]);
+    else c.knownKeys(o, [...path, i], ['frame', 'matrix'], V2_KEYFRAME_KEYS);
     const frame = c.integer(o.get('frame'), [...path, i, 'frame']);
     const matrix = c.matrix(o.get('matrix'), [...path, i, 'matrix']);
+    const ease = version >= 2 && o.has('ease') ? readEase(c, o.get('ease'), [...path, i, 'ease']) : 'linear';
     if (frame === undefined) return;
     const first = seen.get(frame);
     if (first !== undefined) {
@@ -122,7 +146,7 @@ function readKeyframes(c: Checker, v: Json | undefined, path: PathStep[]): Objec
       return;
     }
     seen.set(frame, i);
-    if (matrix) keys.push({ frame, matrix });
+    if (matrix && ease) keys.push({ frame, matrix, ease });
   });
   return keys;
 }

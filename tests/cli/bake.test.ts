@@ -148,7 +148,7 @@ describe('bake as a process', () => {
     const bad = join(dir, 'bad.json');
     writeFileSync(bad, SCENE.replace('"version":1', '"version":3'));
     const r = bake([bad]);
-    expect([r.status, r.stdout, r.stderr]).toEqual([2, '', `${bad}: version: unsupported version 3 (supported versions: 1)\n`]);
+    expect([r.status, r.stdout, r.stderr]).toEqual([2, '', `${bad}: version: unsupported version 3 (supported versions: 1, 2)\n`]);
     const missing = bake([join(dir, 'missing.json')]);
     expect([missing.status, missing.stdout]).toEqual([2, '']);
     expect(missing.stderr).toBe(`bake: cannot read ${join(dir, 'missing.json')}: no such file or directory\n`);

@@ -17,6 +17,15 @@ export interface Case {
 
 export const F = 'bad.json';
 const MODES = 'step, linear-matrix, polar-slerp, catmull-rom';
+const EASES = 'one of linear, ease, ease-in, ease-out, ease-in-out, hold, or [x1, y1, x2, y2]';
+const CURVE = '[x1, y1, x2, y2] with x1, x2 in [0, 1] and y1, y2 in [-1, 2]';
+const RANGE = '[from, to]: two integer frames with start <= from < to <= end';
+
+/** Makes the base file a version 2 file, then applies `edit`. */
+const v2 = (edit: (d: Doc) => void) => (d: Doc) => {
+  d.version = 2;
+  edit(d);
+};
 
 export const cases: Case[] = [
   { name: 'not JSON: trailing comma', kind: 'json', file: '{\n  "format": "inbetween-scene",\n}',
@@ -36,14 +45,14 @@ export const cases: Case[] = [
   { name: 'missing format and version', kind: 'schema', file: '{"objects": []}',
     expect: [
       `${F}: format: missing; expected "inbetween-scene" (is this an Inbetween scene file?)`,
-      `${F}: version: missing; expected a version number (supported versions: 1)`,
+      `${F}: version: missing; expected a version number (supported versions: 1, 2)`,
     ] },
   { name: 'wrong format', kind: 'schema', file: (d) => { d.format = 'gltf'; },
     expect: [`${F}: format: expected "inbetween-scene", got "gltf"`] },
-  { name: 'unsupported version', kind: 'schema', file: (d) => { d.version = 2; },
-    expect: [`${F}: version: unsupported version 2 (supported versions: 1)`] },
+  { name: 'unsupported version', kind: 'schema', file: (d) => { d.version = 3; },
+    expect: [`${F}: version: unsupported version 3 (supported versions: 1, 2)`] },
   { name: 'version as a string', kind: 'schema', file: (d) => { d.version = '1'; },
-    expect: [`${F}: version: expected a version number (supported versions: 1), got a string`] },
+    expect: [`${F}: version: expected a version number (supported versions: 1, 2), got a string`] },
   { name: 'unknown root field with a near spelling', kind: 'schema', file: (d) => { d.objetcs = []; },
     expect: [`${F}: objetcs: unknown field; did you mean "objects"?`] },
   { name: 'missing objects', kind: 'schema', file: (d) => { delete d.objects; },
@@ -144,6 +153,56 @@ export const cases: Case[] = [
     `${F}: lights[0].color: expected a colour of 3 numbers between 0 and 1, got 2`,
     `${F}: objects[1].parent: no object named "Nobody"`,
   ] },
+  // Version 2: timing fields (design.md 3.6).
+  { name: 'ease x1 above 1', kind: 'schema', file: v2((d) => { d.objects[0].keyframes[0].ease = [1.5, 0, 1, 1]; }),
+    expect: [`${F}: objects[0].keyframes[0].ease: x1 (element 0) must be between 0 and 1, got 1.5`] },
+  { name: 'ease x2 below 0', kind: 'schema', file: v2((d) => { d.objects[0].keyframes[0].ease = [0, 0, -0.25, 1]; }),
+    expect: [`${F}: objects[0].keyframes[0].ease: x2 (element 2) must be between 0 and 1, got -0.25`] },
+  { name: 'ease y2 above 2', kind: 'schema', file: v2((d) => { d.objects[0].keyframes[1].ease = [0, 0, 1, 2.5]; }),
+    expect: [`${F}: objects[0].keyframes[1].ease: y2 (element 3) must be between -1 and 2, got 2.5`] },
+  { name: 'ease y1 below -1', kind: 'schema', file: v2((d) => { d.objects[0].keyframes[1].ease = [0, -3, 1, 1]; }),
+    expect: [`${F}: objects[0].keyframes[1].ease: y1 (element 1) must be between -1 and 2, got -3`] },
+  { name: 'unknown ease preset', kind: 'schema', file: v2((d) => { d.objects[0].keyframes[0].ease = 'bounce'; }),
+    expect: [`${F}: objects[0].keyframes[0].ease: unknown ease "bounce"; expected ${EASES}`] },
+  { name: 'ease with 3 numbers', kind: 'schema', file: v2((d) => { d.objects[0].keyframes[0].ease = [0, 0, 1]; }),
+    expect: [`${F}: objects[0].keyframes[0].ease: expected ${CURVE}, got 3`] },
+  { name: 'ease element a string', kind: 'schema', file: v2((d) => { d.objects[0].keyframes[0].ease = [0, '0', 1, 1]; }),
+    expect: [`${F}: objects[0].keyframes[0].ease: expected ${CURVE}, element 1 is a string`] },
+  { name: 'ease a number', kind: 'schema', file: v2((d) => { d.objects[0].keyframes[0].ease = 3; }),
+    expect: [`${F}: objects[0].keyframes[0].ease: expected ${EASES}, got the number 3`] },
+  { name: 'ease misspelled', kind: 'schema', file: v2((d) => { d.objects[0].keyframes[0].eas = 'ease'; }),
+    expect: [`${F}: objects[0].keyframes[0].eas: unknown field; did you mean "ease"?`] },
+  { name: 'loop mode "bounce"', kind: 'schema', file: v2((d) => { d.timeline.loop = 'bounce'; }),
+    expect: [`${F}: timeline.loop: unknown loop mode "bounce"; expected one of loop, once, ping-pong`] },
+  { name: 'loop mode not a string', kind: 'schema', file: v2((d) => { d.timeline.loop = true; }),
+    expect: [`${F}: timeline.loop: expected one of loop, once, ping-pong, got true`] },
+  { name: 'speed 0', kind: 'schema', file: v2((d) => { d.timeline.speed = 0; }),
+    expect: [`${F}: timeline.speed: expected a non-zero number (negative plays backwards), got the number 0`] },
+  { name: 'speed a string', kind: 'schema', file: v2((d) => { d.timeline.speed = 'fast'; }),
+    expect: [`${F}: timeline.speed: expected a non-zero number (negative plays backwards), got a string`] },
+  { name: 'play range past the end', kind: 'validator', file: v2((d) => { d.timeline.playRange = [10, 60]; }),
+    expect: [`${F}: timeline.playRange: the play range 10..60 must lie within the timeline's start..end (0..48)`] },
+  { name: 'play range before the start', kind: 'validator', file: v2((d) => { d.timeline.start = 5; d.timeline.playRange = [0, 10]; }),
+    expect: [`${F}: timeline.playRange: the play range 0..10 must lie within the timeline's start..end (5..48)`] },
+  { name: 'play range with from = to', kind: 'validator', file: v2((d) => { d.timeline.playRange = [20, 20]; }),
+    expect: [`${F}: timeline.playRange: from (20) must be less than to (20)`] },
+  { name: 'play range inverted', kind: 'validator', file: v2((d) => { d.timeline.playRange = [30, 10]; }),
+    expect: [`${F}: timeline.playRange: from (30) must be less than to (10)`] },
+  { name: 'play range of non-integers', kind: 'schema', file: v2((d) => { d.timeline.playRange = [1.5, 20]; }),
+    expect: [`${F}: timeline.playRange: expected ${RANGE}, element 0 is 1.5, not an integer`] },
+  { name: 'play range of 3 numbers', kind: 'schema', file: v2((d) => { d.timeline.playRange = [1, 2, 3]; }),
+    expect: [`${F}: timeline.playRange: expected ${RANGE}, got 3`] },
+  { name: 'play range null', kind: 'schema', file: v2((d) => { d.timeline.playRange = null; }),
+    expect: [`${F}: timeline.playRange: expected ${RANGE}, got null`] },
+  { name: 'play range misspelled', kind: 'schema', file: v2((d) => { d.timeline.playrange = [1, 2]; }),
+    expect: [`${F}: timeline.playrange: unknown field; did you mean "playRange"?`] },
+  { name: 'version 2 timeline fields in a version 1 file', kind: 'schema', file: (d) => { d.timeline.loop = 'once'; d.timeline.speed = 2; },
+    expect: [
+      `${F}: timeline.loop: a version 2 field, but the file says "version": 1; set "version": 2 to use it`,
+      `${F}: timeline.speed: a version 2 field, but the file says "version": 1; set "version": 2 to use it`,
+    ] },
+  { name: 'an ease in a version 1 file', kind: 'schema', file: (d) => { d.objects[0].keyframes[1].ease = 'linear'; },
+    expect: [`${F}: objects[0].keyframes[1].ease: a version 2 field, but the file says "version": 1; set "version": 2 to use it`] },
 ];
 
 /** The file text of a case. */

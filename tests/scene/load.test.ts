@@ -14,7 +14,7 @@ describe('parseScene', () => {
   it('fills defaults for every optional part', () => {
     const s = load({ format: 'inbetween-scene', version: 1, objects: [{ name: 'A', parent: null, mesh: 'Cube', matrix: tr(1, 2, 3) }] }, 'dir/my walk.json');
     expect(s.name).toBe('my walk');
-    expect(s.timeline).toEqual({ fps: 24, start: 0, end: 100, interpolation: 'polar-slerp' });
+    expect(s.timeline).toEqual({ fps: 24, start: 0, end: 100, interpolation: 'polar-slerp', loop: 'loop', speed: 1, playRange: null });
     expect(s.background).toEqual([0.1, 0.1, 0.12]);
     expect([s.meshes, s.materials, s.cameras, s.lights]).toEqual([[], [], [], []]);
     expect(s.objects[0].material).toBeNull();
@@ -67,6 +67,29 @@ describe('parseScene', () => {
     const tri = resolveMesh(s, 'Tri');
     expect(tri?.kind === 'obj' && Array.from(tri.data.indices)).toEqual([0, 1, 2]);
     expect(resolveMesh(s, 'Nope')).toBeNull();
+  });
+
+  it('reads version 2: eases onto the keys, loop, speed and play range onto the timeline', () => {
+    const d = base();
+    d.version = 2;
+    Object.assign(d.timeline, { loop: 'once', speed: -2, playRange: [0, 48] });
+    d.objects[0].keyframes[0].ease = 'ease-out';
+    d.objects[0].keyframes[1].ease = [0.1, -1, 0.9, 2];
+    const s = load(d);
+    expect(s.timeline).toEqual({ fps: 24, start: 0, end: 48, interpolation: 'polar-slerp', loop: 'once', speed: -2, playRange: [0, 48] });
+    const t = s.objects[0].timeline;
+    expect([t.easeAt(0), t.easeAt(24)]).toEqual(['ease-out', [0.1, -1, 0.9, 2]]);
+    expect(s.objects[1].timeline.easeAt(0)).toBe('linear');
+    // ease-out at u = 1/2 (exact: 0.68464318742746069574), on the x translation 0 -> 1
+    expect(Math.abs(t.evaluate(new Float64Array(16), 12, 'polar-slerp')[12] - 0.68464318742746069574)).toBeLessThan(1e-12);
+  });
+
+  it('a version 2 file without timing fields reads like version 1', () => {
+    const d = base();
+    d.version = 2;
+    const s = load(d);
+    expect(s.timeline).toEqual(load(base()).timeline);
+    expect(s.objects.every((o) => !o.timeline.eased)).toBe(true);
   });
 
   it('returns nothing but errors for a bad file', () => {

@@ -1,10 +1,12 @@
-// Canonical save: random valid scenes survive save -> load losslessly and
-// re-save to identical bytes; random damage to valid files only ever yields
-// a validation result, never an exception.
+// Canonical save: random valid scenes (version 1, and version 2 with eases,
+// loop, speed and play ranges) survive save -> load losslessly and re-save
+// to identical bytes, writing version 1 exactly when no version 2 field is
+// used; random damage to valid files only ever yields a validation result,
+// never an exception.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { MODES } from '../../src/anim';
-import { BUILTIN_MESHES, PRIMITIVES, type Scene, cloneScene, parseScene, serializeScene } from '../../src/scene';
+import { EASE_PRESETS, LOOP_MODES, MODES } from '../../src/anim';
+import { BUILTIN_MESHES, PRIMITIVES, type Scene, cloneScene, parseScene, sceneVersion, serializeScene } from '../../src/scene';
 import { base } from './fixtures';
 
 const finite = fc.double({ noNaN: true, noDefaultInfinity: true });
@@ -15,6 +17,17 @@ const affine = fc.array(finite, { minLength: 12, maxLength: 12 }).map((v) => [
 ]);
 const name = fc.string({ minLength: 1, maxLength: 8, unit: 'grapheme' });
 const mode = fc.constantFrom(...MODES);
+const ease = fc.oneof(
+  { weight: 3, arbitrary: fc.constant('linear') },
+  fc.constantFrom(...EASE_PRESETS),
+  fc.tuple(unit, fc.double({ min: -1, max: 2, noNaN: true }), unit, fc.double({ min: -1, max: 2, noNaN: true })),
+);
+/** Version 2 timeline fields, each present or not. */
+const timing = fc.record({
+  loop: fc.option(fc.constantFrom(...LOOP_MODES), { nil: undefined }),
+  speed: fc.option(fc.double({ min: -8, max: 8, noNaN: true }).filter((x) => x !== 0), { nil: undefined }),
+  range: fc.option(fc.tuple(fc.nat(), fc.nat()), { nil: undefined }),
+});
 
 /** A random valid scene document (plain JSON value). */
 const sceneDoc = fc
@@ -32,6 +45,9 @@ const sceneDoc = fc
     frames: fc.array(fc.uniqueArray(fc.integer({ min: -100, max: 300 }), { maxLength: 5 }), { minLength: 6, maxLength: 6 }),
     colors: fc.array(color, { minLength: 4, maxLength: 4 }),
     obj: fc.boolean(),
+    v2: fc.boolean(),
+    eases: fc.array(ease, { minLength: 30, maxLength: 30 }),
+    timing,
   })
   .map((r) => {
     let n = 0;
@@ -48,12 +64,19 @@ const sceneDoc = fc
       mesh: meshChoices[pick(meshChoices.length)],
       material: r.materialNames.length > 0 && pick(2) ? r.materialNames[pick(r.materialNames.length)] : null,
       matrix: matrix(),
-      keyframes: r.frames[i].map((frame) => ({ frame, matrix: matrix() })),
+      keyframes: r.frames[i].map((frame, k) => ({ frame, matrix: matrix(), ...(r.v2 ? { ease: r.eases[(5 * i + k) % 30] } : {}) })),
       interpolation: pick(2) ? MODES[pick(MODES.length)] : null,
     }));
+    const timeline: Record<string, unknown> = { fps: r.fps, start: r.start, end: r.start + r.length, interpolation: r.mode };
+    if (r.v2 && r.timing.loop !== undefined) timeline.loop = r.timing.loop;
+    if (r.v2 && r.timing.speed !== undefined) timeline.speed = r.timing.speed;
+    if (r.v2 && r.timing.range !== undefined) {
+      const from = r.start + (r.timing.range[0] % r.length);
+      timeline.playRange = [from, from + 1 + (r.timing.range[1] % (r.start + r.length - from))];
+    }
     return {
-      format: 'inbetween-scene', version: 1, name: r.names[0] ?? 'empty',
-      timeline: { fps: r.fps, start: r.start, end: r.start + r.length, interpolation: r.mode },
+      format: 'inbetween-scene', version: r.v2 ? 2 : 1, name: r.names[0] ?? 'empty',
+      timeline,
       background: r.background,
       meshes,
       materials: r.materialNames.map((m, i) => ({ name: m, color: r.colors[i], shininess: pick(200) })),
@@ -63,14 +86,14 @@ const sceneDoc = fc
     };
   });
 
-/** The scene as plain data, timelines as (frame, matrix) lists. */
+/** The scene as plain data, timelines as (frame, matrix, ease) lists. */
 function snapshot(scene: Scene): unknown {
   return {
     ...scene,
     objects: scene.objects.map((o) => ({
       ...o,
       matrix: Array.from(o.matrix),
-      timeline: o.timeline.frames().map((f) => [f, Array.from(o.timeline.matrixAt(f) as Float64Array)]),
+      timeline: o.timeline.keys().map((k) => [k.frame, Array.from(k.matrix), k.ease]),
     })),
     cameras: scene.cameras.map((c) => ({ ...c, matrix: Array.from(c.matrix) })),
   };
@@ -91,7 +114,59 @@ describe('canonical save', () => {
       expect(snapshot(second)).toEqual(snapshot(first));
       expect(serializeScene(second)).toBe(text);
       expect(text.endsWith('}\n')).toBe(true);
+      const usesV2 = doc.objects.some((o) => o.keyframes.some((k) => 'ease' in k && k.ease !== 'linear'))
+        || (doc.timeline.loop ?? 'loop') !== 'loop' || (doc.timeline.speed ?? 1) !== 1 || doc.timeline.playRange !== undefined;
+      expect(JSON.parse(text).version).toBe(usesV2 ? 2 : 1);
+      expect(sceneVersion(first)).toBe(usesV2 ? 2 : 1);
     }), { numRuns: 150 });
+  });
+
+  it('writes version 2 fields in the documented layout, linear eases and default timing left out', () => {
+    const d = base();
+    d.version = 2;
+    d.timeline.loop = 'ping-pong';
+    d.timeline.playRange = [4, 40];
+    d.objects[0].keyframes[0].ease = [0.25, -0.5, 0.75, 1.5];
+    d.objects[0].keyframes[1].ease = 'linear';
+    const text = serializeScene(load(JSON.stringify(d)));
+    expect(text.split('\n').slice(0, 5)).toEqual([
+      '{',
+      '  "format": "inbetween-scene",',
+      '  "version": 2,',
+      '  "name": "Test",',
+      '  "timeline": { "fps": 24, "start": 0, "end": 48, "interpolation": "polar-slerp", "loop": "ping-pong", "speed": 1, "playRange": [4, 40] },',
+    ]);
+    expect(text).toContain([
+      '      "keyframes": [',
+      '        { "frame": 0, "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], "ease": [0.25, -0.5, 0.75, 1.5] },',
+      '        { "frame": 24, "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 0, 0, 1] }',
+      '      ],',
+    ].join('\n'));
+    expect(text).not.toContain('"linear"');
+  });
+
+  it('a version 2 file using only defaults saves as version 1; one eased key makes it version 2 again', () => {
+    const d = base();
+    d.version = 2;
+    d.timeline.loop = 'loop';
+    d.timeline.speed = 1;
+    d.objects[0].keyframes[1].ease = 'linear';
+    const scene = load(JSON.stringify(d));
+    const v1 = base();
+    expect(serializeScene(scene)).toBe(serializeScene(load(JSON.stringify(v1))));
+    scene.objects[1].timeline.setEase(0, 'hold');
+    expect(JSON.parse(serializeScene(scene)).version).toBe(2);
+    scene.objects[1].timeline.setEase(0, 'linear');
+    scene.timeline.speed = -0.5;
+    expect(JSON.parse(serializeScene(scene)).timeline).toEqual({ fps: 24, start: 0, end: 48, interpolation: 'polar-slerp', loop: 'loop', speed: -0.5 });
+  });
+
+  it('a scene built without the version 2 fields (an older builder) saves as version 1', () => {
+    const scene = load(JSON.stringify(base()));
+    delete scene.timeline.loop;
+    delete scene.timeline.speed;
+    delete scene.timeline.playRange;
+    expect(JSON.parse(serializeScene(scene)).version).toBe(1);
   });
 
   it('keeps every number exactly, including -0 and extremes', () => {
@@ -135,6 +210,18 @@ describe('canonical save', () => {
     copy.objects[1].timeline.remove(12);
     expect(scene.objects[1].timeline.has(12)).toBe(true);
     expect(load(serializeScene(scene)).objects[1].timeline.frames()).toEqual([0, 12]);
+  });
+
+  it('a clone keeps eases and the timing fields and shares none of them', () => {
+    const scene = load(JSON.stringify(base()));
+    scene.objects[0].timeline.setEase(0, 'ease-out');
+    scene.timeline.playRange = [2, 30];
+    scene.timeline.loop = 'once';
+    const copy = cloneScene(scene);
+    expect(serializeScene(copy)).toBe(serializeScene(scene));
+    (copy.timeline.playRange as [number, number])[0] = 5;
+    copy.objects[0].timeline.setEase(0, 'hold');
+    expect([scene.timeline.playRange, scene.objects[0].timeline.easeAt(0)]).toEqual([[2, 30], 'ease-out']);
   });
 });
 
