@@ -74,6 +74,28 @@ describe('bake main()', () => {
     expect(JSON.parse(r.out).frames).toEqual([0, 0.25, 0.5, 0.75, 1]);
   });
 
+  it('honours per-key eases (design.md 3.3): ease-in-out, hold, and step ignoring them', () => {
+    const eased = JSON.stringify({
+      format: 'inbetween-scene', version: 2,
+      timeline: { fps: 24, start: 0, end: 8 },
+      objects: [{ name: 'Box', parent: null, mesh: 'Cube', matrix: I, keyframes: [
+        { frame: 0, matrix: I, ease: 'ease-in-out' },
+        { frame: 4, matrix: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 8, 0, 0, 1], ease: 'hold' },
+        { frame: 8, matrix: I },
+      ] }],
+    });
+    const r = run(['e.json', '--frames', '0:8'], { 'e.json': eased });
+    expect([r.code, r.err]).toEqual([0, '']);
+    const x = JSON.parse(r.out).objects.Box.map((m: number[]) => m[12]);
+    // 8 x ease-in-out(1/4), exact value 8 x 0.12916193104731981164
+    expect(Math.abs(x[1] - 1.0332954483785584931)).toBeLessThan(1e-11);
+    expect(Math.abs(x[2] - 4)).toBeLessThan(1e-11);
+    expect(Math.abs(x[3] - 6.9667045516214415069)).toBeLessThan(1e-11);
+    expect(x.slice(4)).toEqual([8, 8, 8, 8, 0]);
+    const step = JSON.parse(run(['e.json', '--mode', 'step'], { 'e.json': eased }).out).objects.Box.map((m: number[]) => m[12]);
+    expect(step).toEqual([0, 0, 0, 0, 8, 8, 8, 8, 0]);
+  });
+
   it('--out writes the file and nothing to stdout', () => {
     const r = run(['--out', 'baked.json', 'scene.json']);
     expect([r.code, r.out, r.err]).toEqual([0, '', '']);

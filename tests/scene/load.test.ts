@@ -110,4 +110,28 @@ describe('docs/scene-format.md', () => {
     expect(r.ok ? r.scene.objects.map((o) => o.name) : r.errors).toEqual(['Floor', 'Pivot', 'Bob']);
     expect(parseScene('{ "format": "inbetween-scene", "version": 1, "objects": [] }', 'min.json').ok).toBe(true);
   });
+
+  it('its version 2 example loads, with its eases and timing, and re-saves to the same text', async () => {
+    const { readFileSync } = await import('node:fs');
+    const { join } = await import('node:path');
+    const { serializeScene } = await import('../../src/scene');
+    const text = readFileSync(join(import.meta.dirname, '../../docs/scene-format.md'), 'utf8');
+    const block = [...text.matchAll(/```json\n([\s\S]*?)\n```/g)].map((m) => m[1]).find((b) => b.includes('"version": 2')) ?? '';
+    const r = parseScene(block, 'bounce.json');
+    if (!r.ok) throw new Error(JSON.stringify(r.errors));
+    expect(r.scene.timeline).toMatchObject({ loop: 'ping-pong', speed: 1, playRange: [0, 24] });
+    expect(r.scene.objects[0].timeline.keys().map((k) => k.ease)).toEqual(['ease-in', [0.2, 0, 0.3, 1.4], 'hold']);
+    expect(JSON.parse(serializeScene(r.scene))).toMatchObject({ version: 2, timeline: JSON.parse(block).timeline });
+  });
+
+  it('every error line it shows for the timing fields is what the validator says', async () => {
+    const { readFileSync } = await import('node:fs');
+    const { join } = await import('node:path');
+    const { cases } = await import('./badfiles');
+    const text = readFileSync(join(import.meta.dirname, '../../docs/scene-format.md'), 'utf8');
+    const shown = text.split('\n').filter((l) => l.startsWith('bounce.json: ')).map((l) => l.slice('bounce.json: '.length));
+    expect(shown.length).toBeGreaterThanOrEqual(10);
+    const known = new Set(cases.flatMap((c) => c.expect.map((e) => e.slice(e.indexOf(': ') + 2))));
+    for (const line of shown) expect(known, line).toContain(line);
+  });
 });
