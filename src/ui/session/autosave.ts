@@ -11,7 +11,7 @@
 // `status` says 'failed' from a failed write until a later write succeeds.
 // Cost: per flush O(records touched since the last one); a load writes the
 // base text once (one string copy).
-import type { Mode } from '../../anim';
+import type { Ease, LoopMode, Mode } from '../../anim';
 import { serializeScene } from '../../scene';
 import type { Edit, Session } from './edits';
 import type { SessionStore } from './store';
@@ -55,6 +55,8 @@ export interface ObjectRecord {
   readonly frames: Float64Array;
   /** 16 numbers per key, column-major. */
   readonly matrices: Float64Array;
+  /** One ease per key (absent: all linear). */
+  readonly eases?: readonly Ease[];
   readonly interpolation: Mode | null;
 }
 
@@ -62,6 +64,9 @@ export interface ObjectRecord {
 export interface SceneRecord {
   readonly fps: number;
   readonly interpolation: Mode;
+  readonly loop?: LoopMode;
+  readonly speed?: number;
+  readonly playRange?: readonly [number, number] | null;
 }
 
 /** The view state and the history's order. */
@@ -223,7 +228,7 @@ export class Autosaver {
     const puts = new Map<string, unknown>();
     if (taken.reset) puts.set('base', taken.base ?? '');
     for (const i of taken.objects) puts.set(`object/${i}`, objectRecord(s, i));
-    if (taken.scene || taken.reset) puts.set('scene', { fps: s.scene.timeline.fps, interpolation: s.scene.timeline.interpolation } satisfies SceneRecord);
+    if (taken.scene || taken.reset) puts.set('scene', sceneRecord(s));
     const { done, undone } = this.source.history.entries();
     const ids = new Set<number>();
     const idOf = (e: Edit) => {
@@ -266,10 +271,18 @@ export class Autosaver {
 /** Object i's keys and mode as a record. */
 export function objectRecord(s: Session, i: number): ObjectRecord {
   const t = s.engine.timelineOf(i);
-  const frames = t.frames();
-  const matrices = new Float64Array(16 * frames.length);
-  frames.forEach((f, k) => matrices.set(t.matrixAt(f)!, 16 * k));
-  return { frames: Float64Array.from(frames), matrices, interpolation: s.scene.objects[i].interpolation };
+  const keys = t.keys();
+  const matrices = new Float64Array(16 * keys.length);
+  keys.forEach((k, j) => matrices.set(k.matrix, 16 * j));
+  const frames = Float64Array.from(keys, (k) => k.frame);
+  const interpolation = s.scene.objects[i].interpolation;
+  return t.eased ? { frames, matrices, eases: keys.map((k) => k.ease), interpolation } : { frames, matrices, interpolation };
+}
+
+/** The scene-wide fields as a record. */
+export function sceneRecord(s: Session): SceneRecord {
+  const t = s.scene.timeline;
+  return { fps: t.fps, interpolation: t.interpolation, loop: t.loop, speed: t.speed, playRange: t.playRange ?? null };
 }
 
 function poses(s: Session): { object: number; matrix: Float64Array }[] {

@@ -11,7 +11,7 @@
 // changed; edits hold copies, never live engine buffers.
 // Cost: O(slots) per key change (each Timeline.set/remove is O(keys of that
 // timeline)); a pose change copies 16 numbers.
-import type { Engine, Mode } from '../../anim';
+import type { Ease, Engine, Mode } from '../../anim';
 import type { Scene } from '../../scene';
 
 /** The scene and the engine built over it. */
@@ -20,9 +20,10 @@ export interface Session {
   readonly engine: Engine;
 }
 
-/** A key's content. */
+/** A key's content (an absent ease is linear). */
 export interface KeyValue {
   readonly matrix: readonly number[];
+  readonly ease?: Ease;
 }
 
 /** One (object, frame) key slot before and after an edit; null: no key there. */
@@ -92,7 +93,9 @@ export function keyPose(s: Session, i: number): Edit {
   const frame = Math.round(engine.frame);
   const pose = Array.from(engine.local(i));
   const posed = engine.isPosed(i);
-  const changes: Change[] = [{ kind: 'keys', object: i, slots: [{ frame, before: keyAt(engine, i, frame), after: { matrix: pose } }] }];
+  const before = keyAt(engine, i, frame);
+  // keying over a key keeps that key's ease
+  const changes: Change[] = [{ kind: 'keys', object: i, slots: [{ frame, before, after: { matrix: pose, ease: before?.ease ?? 'linear' } }] }];
   if (posed) changes.push({ kind: 'pose', object: i, before: pose, after: null });
   return perform(s, { label: `key ${engine.nameOf(i)} at ${frame}`, frame, changes });
 }
@@ -157,8 +160,9 @@ export function setFps(s: Session, fps: number): Edit | null {
 
 /** Object i's key at `frame` as a KeyValue copy, or null. */
 export function keyAt(engine: Engine, i: number, frame: number): KeyValue | null {
-  const m = engine.timelineOf(i).matrixAt(frame);
-  return m ? { matrix: Array.from(m) } : null;
+  const t = engine.timelineOf(i);
+  const m = t.matrixAt(frame);
+  return m ? { matrix: Array.from(m), ease: t.easeAt(frame) ?? 'linear' } : null;
 }
 
 function perform(s: Session, edit: Edit): Edit {
@@ -193,7 +197,7 @@ function applySlots(engine: Engine, i: number, slots: readonly KeySlot[], redo: 
   const timeline = engine.timelineOf(i);
   for (const slot of slots) {
     const v = redo ? slot.after : slot.before;
-    if (v) timeline.set(slot.frame, v.matrix);
+    if (v) timeline.set(slot.frame, v.matrix, v.ease ?? 'linear');
   }
   for (const slot of slots) {
     if (!(redo ? slot.after : slot.before)) timeline.remove(slot.frame);

@@ -10,9 +10,10 @@
 // Cost: O(base text) to parse plus O(stored records).
 import { Timeline } from '../../anim/timeline';
 import { isMode } from '../../anim/mode';
+import { isEase, isLoopMode } from '../../anim';
 import { formatErrors, parseScene, type Scene } from '../../scene';
 import type { AutosaveMeta, ObjectRecord, SceneRecord, StateRecord } from './autosave';
-import type { Change, Edit } from './edits';
+import type { Change, Edit, KeyValue } from './edits';
 
 /** A session read back, ready to install. */
 export interface RestoredSession {
@@ -39,9 +40,8 @@ export function restoreSession(records: ReadonlyMap<string, unknown>): { ok: tru
   const scene = parsed.scene;
   const sceneRecord = records.get('scene') as SceneRecord | undefined;
   if (sceneRecord) {
-    if (!(sceneRecord.fps > 0) || !isMode(sceneRecord.interpolation)) return { ok: false, message: 'the autosave record "scene" is damaged' };
-    scene.timeline.fps = sceneRecord.fps;
-    scene.timeline.interpolation = sceneRecord.interpolation;
+    const problem = applySceneRecord(scene, sceneRecord);
+    if (problem) return { ok: false, message: `the autosave record "scene" is damaged: ${problem}` };
   }
   for (const [key, value] of records) {
     const m = /^object\/(\d+)$/.exec(key);
@@ -63,18 +63,34 @@ export function restoreSession(records: ReadonlyMap<string, unknown>): { ok: tru
   };
 }
 
+function applySceneRecord(scene: Scene, r: SceneRecord): string | null {
+  const t = scene.timeline;
+  if (!(r.fps > 0) || !isMode(r.interpolation)) return 'fps or interpolation';
+  if (r.loop !== undefined && !isLoopMode(r.loop)) return `unknown loop mode ${String(r.loop)}`;
+  if (r.speed !== undefined && !(Number.isFinite(r.speed) && r.speed !== 0)) return 'speed must be a non-zero number';
+  const range = r.playRange;
+  if (range && !(Number.isInteger(range[0]) && Number.isInteger(range[1]) && t.start <= range[0] && range[0] < range[1] && range[1] <= t.end)) return 'play range';
+  t.fps = r.fps;
+  t.interpolation = r.interpolation;
+  if (r.loop !== undefined) t.loop = r.loop;
+  if (r.speed !== undefined) t.speed = r.speed;
+  if (r.playRange !== undefined) t.playRange = range ? [range[0], range[1]] : null;
+  return null;
+}
+
 function applyObject(scene: Scene, i: number, r: ObjectRecord): string | null {
   if (i >= scene.objects.length) return `the scene has ${scene.objects.length} objects`;
   if (!r || !(r.frames instanceof Float64Array) || !(r.matrices instanceof Float64Array)) return 'expected frames and matrices';
   const n = r.frames.length;
   if (n === 0 || r.matrices.length !== 16 * n) return `expected ${16 * n} matrix numbers for ${n} keys, got ${r.matrices?.length}`;
   if (r.interpolation !== null && !isMode(r.interpolation)) return `unknown interpolation ${String(r.interpolation)}`;
+  if (r.eases !== undefined && !(Array.isArray(r.eases) && r.eases.length === n && r.eases.every(isEase))) return 'expected one valid ease per key';
   const keys = [];
   for (let k = 0; k < n; k++) {
     const matrix = r.matrices.subarray(16 * k, 16 * k + 16);
     if (!Number.isInteger(r.frames[k]) || (k > 0 && r.frames[k] <= r.frames[k - 1])) return `key ${k}: frames must be increasing integers`;
     if (!matrix.every(Number.isFinite)) return `key ${k}: the matrix has a non-finite number`;
-    keys.push({ frame: r.frames[k], matrix });
+    keys.push({ frame: r.frames[k], matrix, ease: r.eases?.[k] });
   }
   scene.objects[i].timeline = new Timeline(keys);
   scene.objects[i].interpolation = r.interpolation;
@@ -110,9 +126,9 @@ export function isEdit(v: unknown, objects: number): v is Edit {
 function isChange(c: Change, objects: number): boolean {
   const index = (i: number) => Number.isInteger(i) && i >= 0 && i < objects;
   const matrix = (m: readonly number[] | null) => m === null || (Array.isArray(m) && m.length === 16 && m.every(Number.isFinite));
+  const key = (k: KeyValue | null) => k === null || (matrix(k.matrix) && (k.ease === undefined || isEase(k.ease)));
   switch (c?.kind) {
-    case 'keys': return index(c.object) && Array.isArray(c.slots) && c.slots.every((s) => Number.isInteger(s.frame)
-      && (s.before === null || matrix(s.before.matrix)) && (s.after === null || matrix(s.after.matrix)));
+    case 'keys': return index(c.object) && Array.isArray(c.slots) && c.slots.every((s) => Number.isInteger(s.frame) && key(s.before) && key(s.after));
     case 'pose': return index(c.object) && matrix(c.before) && matrix(c.after);
     case 'object-mode': return index(c.object) && (c.before === null || isMode(c.before)) && (c.after === null || isMode(c.after));
     case 'scene-mode': return isMode(c.before) && isMode(c.after);

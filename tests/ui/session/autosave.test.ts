@@ -258,3 +258,33 @@ describe('restoreSession', () => {
     expect(r.session.scene.objects[0].timeline.frames()).toEqual([0, 5, 10]);
   });
 });
+
+describe('eases and timing fields through the autosave', () => {
+  it('keying over an eased key keeps its ease; a reload keeps eases, loop, speed and play range', async () => {
+    const text = JSON.stringify({
+      format: 'inbetween-scene', version: 2, name: 'Eased',
+      timeline: { fps: 24, start: 0, end: 20, interpolation: 'polar-slerp', loop: 'ping-pong', speed: -2, playRange: [2, 12] },
+      objects: [{ name: 'A', parent: null, mesh: 'Cube', matrix: T(0), keyframes: [{ frame: 0, matrix: T(0), ease: 'ease-in' }, { frame: 10, matrix: T(10), ease: [0.1, -0.5, 0.9, 1.5] }] }],
+    });
+    const records = new MemoryStore();
+    const store = new SessionStore();
+    new Autosaver(records, 'tab-1', store, { delayMs: 100 });
+    const r = parseScene(text, 'eased.json');
+    if (!r.ok) throw new Error(JSON.stringify(r.errors));
+    const s = store.install(r.scene, 'eased.json', { text });
+    s.engine.setFrame(10);
+    s.engine.update();
+    store.commit(poseObject(s, 0, T(7)));
+    store.commit(keyPose(s, 0));
+    expect(s.engine.timelineOf(0).easeAt(10)).toEqual([0.1, -0.5, 0.9, 1.5]);
+    await vi.advanceTimersByTimeAsync(100);
+    const { store: again } = reload(records);
+    const s2 = again.session!;
+    expect(serializeScene(s2.scene)).toBe(serializeScene(s.scene));
+    expect(s2.engine.timelineOf(0).easeAt(0)).toBe('ease-in');
+    expect(s2.scene.timeline).toMatchObject({ loop: 'ping-pong', speed: -2, playRange: [2, 12] });
+    again.undo(); // the key at 10 goes back to T(10), still eased
+    expect(s2.engine.timelineOf(0).matrixAt(10)![12]).toBe(10);
+    expect(s2.engine.timelineOf(0).easeAt(10)).toEqual([0.1, -0.5, 0.9, 1.5]);
+  });
+});
