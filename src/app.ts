@@ -9,9 +9,9 @@
 // Cost per frame: engine.update() (O(changed nodes)) plus, when drawing, one
 // FrameDesc build (O(panes)) and the renderer's work.
 import type { Mode } from './anim';
-import { Renderer, createKeyState, setKey } from './render';
+import { Renderer, createKeyState, setKey, type MeshData } from './render';
 import { runAction } from './ui/actions/actions';
-import type { ActionHost } from './ui/actions/host';
+import type { ActionHost, ViewControl } from './ui/actions/host';
 import { DropZone } from './ui/files/files';
 import { baseName, DEFAULT_SCENE, listExamples } from './ui/files/loader';
 import { SceneFiles } from './ui/files/open';
@@ -29,8 +29,9 @@ import { Autosaver, clearAutosave, readAutosave, type StorageLike } from './ui/s
 import { poseObject, setFps, setObjectMode, setSceneMode } from './ui/session/edits';
 import { PlayClock, clampFrame, wrapFrame } from './ui/session/playback';
 import { SessionStore, type SceneChange } from './ui/session/store';
-import { CameraRig } from './ui/viewport/camerarig';
+import { CameraRig, type RigSnapshot } from './ui/viewport/camerarig';
 import { DrawList, type OverlayProvider } from './ui/viewport/drawlist';
+import { animatedObjects, frameBox, subjectBox, subtree } from './ui/viewport/framing';
 import { ManipulatorTool } from './ui/viewport/manipulator';
 import { buildMeshes } from './ui/viewport/meshes';
 import { ViewBar } from './ui/viewport/viewbar';
@@ -55,7 +56,7 @@ export class Studio implements ActionHost {
   readonly tool = new ManipulatorTool();
   readonly clock = new PlayClock();
   readonly files: SceneFiles;
-  readonly view = { grid: true };
+  readonly view: ViewControl = { grid: true, frame: (target) => this.frameView(target) };
   /** Extra drawing (ghosts, motion paths) contributed to each redrawn frame. */
   readonly overlays: OverlayProvider[] = [];
   /** Issue 5's views: ghosts, motion path, compare view, speed plot (src/ui/viz). */
@@ -75,6 +76,9 @@ export class Studio implements ActionHost {
   private readonly tickFn = (now: number) => this.tick(now);
   private readonly keySink = (code: string, down: boolean) => void setKey(this.keyState, code, down);
   private flying = false;
+  private meshes: Map<string, MeshData> = new Map();
+  /** The view before the compare view framed its panes (restored when it closes). */
+  private beforeCompare: RigSnapshot | null = null;
 
   constructor(root: HTMLElement, private readonly storage: StorageLike | null) {
     const act = (a: Action) => runAction(this, a);
@@ -147,10 +151,41 @@ export class Studio implements ActionHost {
 
   /** Sets the pane layout: one pane per entry (null: the live scene; a Mode: that interpolation). */
   setPaneModes(modes: readonly (Mode | null)[]): void {
+    const was = this.draw.paneModes.length > 1;
     this.draw.layout(modes);
     this.draw.setSelected(this.store.selected);
     this.layout.setPanes(modes);
     this.dirty = true;
+    if (modes.length > 1 && !was) {
+      this.beforeCompare = this.rig.snapshot();
+      this.frameSubject();
+    } else if (modes.length <= 1 && was && this.beforeCompare) {
+      this.rig.restore(this.beforeCompare);
+      this.beforeCompare = null;
+    }
+  }
+
+  /** Fits the selection (and its children) or every object, over the animation in each pane's mode, into the panes. */
+  frameView(target: 'selected' | 'all'): boolean {
+    const s = this.store.session;
+    if (!s || (target === 'selected' && this.store.selected < 0)) return false;
+    const nodes = target === 'all' ? Array.from({ length: s.engine.size }, (_, i) => i) : subtree(s.engine, this.store.selected);
+    return this.frameNodes(nodes);
+  }
+
+  /** Compare view: frames the selection, or with none the objects that move, into every pane. */
+  private frameSubject(): void {
+    const s = this.store.session;
+    if (!s) return;
+    this.frameNodes(this.store.selected >= 0 ? subtree(s.engine, this.store.selected) : animatedObjects(s.engine));
+  }
+
+  private frameNodes(nodes: readonly number[]): boolean {
+    const s = this.store.session!;
+    const modes = this.draw.paneModes;
+    const canvas = this.layout.canvas;
+    const aspect = canvas.clientWidth / modes.length / Math.max(1, canvas.clientHeight);
+    return frameBox(this.rig, subjectBox(s.engine, s.scene, this.meshes, nodes, modes), aspect);
   }
 
   /** Moves to an integer frame (clamped), re-anchoring playback. */
@@ -219,9 +254,14 @@ export class Studio implements ActionHost {
     this.tool.cancel();
     this.clock.stop();
     this.toolbar.setPlaying(false);
-    this.renderer.setMeshes(buildMeshes(scene));
+    this.meshes = buildMeshes(scene);
+    this.renderer.setMeshes(this.meshes);
     this.draw.setScene(scene, engine);
     this.rig.setCameras(scene.cameras);
+    if (this.draw.paneModes.length > 1) {
+      this.beforeCompare = this.rig.snapshot();
+      this.frameSubject();
+    }
     this.outliner.setObjects(scene.objects.map((o) => ({
       name: o.name, parent: o.parent === null ? -1 : engine.indexOf(o.parent), hint: o.mesh ?? 'group',
     })));
@@ -240,6 +280,7 @@ export class Studio implements ActionHost {
     this.outliner.setSelected(i);
     this.draw.setSelected(i);
     this.refreshSelection();
+    if (this.draw.paneModes.length > 1) this.frameSubject();
     this.dirty = true;
     this.autosaver.schedule();
   }

@@ -53,6 +53,10 @@ const viewActions = {
   'prev-camera': (h) => camera(h, -1),
   'orbit': (h) => setNav(h, 'orbit'),
   'fly': (h) => setNav(h, 'fly'),
+  'frame-selected': frameSelected,
+  'frame-all': (h) => {
+    if (h.view.frame('all')) h.status.show('Framed the whole scene');
+  },
   'help': (h) => h.help.toggle(),
   'ghosts': (h) => h.viz.toggle('ghosts'),
   'motion-path': (h) => h.viz.toggle('motion-path'),
@@ -122,6 +126,12 @@ function setTool(h: ActionHost, kind: 'translate' | 'rotate' | 'scale'): void {
 function setNav(h: ActionHost, mode: 'orbit' | 'fly'): void {
   h.rig.setNavMode(mode);
   h.syncTools();
+}
+
+function frameSelected(h: ActionHost): void {
+  const s = h.store.session;
+  const i = selection(h);
+  if (s && i >= 0 && h.view.frame('selected')) h.status.show(`Framed ${s.engine.nameOf(i)}`);
 }
 
 function camera(h: ActionHost, step: number): void {

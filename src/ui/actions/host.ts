@@ -42,4 +42,10 @@ export interface ActionHost extends FrameControl {
 /** View framing and the grid. */
 export interface ViewControl {
   grid: boolean;
+  /**
+   * Fits the selection (with its children) or every object, over the whole
+   * animation, into the view (each pane's aspect), keeping the view direction.
+   * Returns false when there is nothing to frame.
+   */
+  frame(target: 'selected' | 'all'): boolean;
 }

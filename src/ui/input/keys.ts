@@ -14,7 +14,7 @@ export type Action =
   | 'prev-frame' | 'next-frame' | 'prev-key' | 'next-key' | 'first-frame' | 'last-frame'
   | 'key' | 'unkey' | 'play' | 'pin-timeline' | 'grid'
   | 'translate' | 'rotate' | 'scale' | 'parent-space'
-  | 'next-camera' | 'prev-camera' | 'orbit' | 'fly'
+  | 'next-camera' | 'prev-camera' | 'orbit' | 'fly' | 'frame-selected' | 'frame-all'
   | 'open' | 'save' | 'undo' | 'redo' | 'help'
   | 'ghosts' | 'motion-path' | 'compare' | 'speed';
 
@@ -54,6 +54,8 @@ export const BINDINGS: readonly Binding[] = [
   { action: 'prev-camera', keys: ['-', '_'], label: '-', help: 'previous scene camera' },
   { action: 'orbit', keys: ['o'], label: 'o', help: 'camera: orbit mode' },
   { action: 'fly', keys: ['f'], label: 'f', help: 'camera: fly mode' },
+  { action: 'frame-selected', keys: ['.'], label: '.', help: 'frame the selection (over its whole animation)' },
+  { action: 'frame-all', keys: [','], label: ',', help: 'frame the whole scene (over its whole animation)' },
   { action: 'open', keys: ['F3'], label: 'F3', help: 'open a scene file' },
   { action: 'open', keys: ['o'], ctrl: true, shift: false, label: 'Ctrl+O', help: 'open a scene file' },
   { action: 'save', keys: ['F4'], label: 'F4', help: 'save the scene file' },

@@ -9,6 +9,7 @@
 import {
   FlyController, OrbitController, perspective, viewFromCamera, type KeyState, type SceneCamera,
 } from '../../render/camera';
+import { frameSphere } from '../../render/framing';
 
 /** A scene camera with its display name. */
 export interface NamedCamera extends SceneCamera {
@@ -23,6 +24,14 @@ export const DEFAULT_CAMERA: NamedCamera = {
   near: 0.1,
   far: 1000,
 };
+
+/** A saved view (see CameraRig.snapshot): which scene camera, and the navigated pose if any. */
+export interface RigSnapshot {
+  readonly index: number;
+  readonly moved: boolean;
+  readonly matrix: Float64Array;
+  readonly focus: number;
+}
 
 /** The view camera. */
 export class CameraRig {
@@ -114,6 +123,33 @@ export class CameraRig {
     return changed;
   }
 
+  /**
+   * Frames a sphere: keeps the view direction and moves the camera so the
+   * sphere just fits a pane of `aspect` (width / height) under the camera's
+   * vertical fov (the tighter of the two fovs); the orbit target becomes the
+   * sphere's centre. Hands the view to the controllers (as any move does).
+   */
+  frameSphere(center: ArrayLike<number>, radius: number, aspect: number): void {
+    this.cameraMatrix(this.pose);
+    const d = frameSphere(this.pose, this.pose, center, radius, this.fovY, aspect);
+    this.takeOver(this.pose, d);
+    this.moved = true;
+    this.version++;
+  }
+
+  /** The current view, to come back to with restore(). */
+  snapshot(): RigSnapshot {
+    return { index: this.index, moved: this.moved, matrix: this.cameraMatrix(new Float64Array(16)), focus: this.orbit.distance };
+  }
+
+  /** Returns to a snapshot's view (the scene camera it names, or its navigated pose). */
+  restore(s: RigSnapshot): void {
+    this.index = Math.min(s.index, this.cameras.length - 1);
+    this.moved = s.moved;
+    if (s.moved) this.takeOver(s.matrix, s.focus);
+    this.version++;
+  }
+
   get fovY(): number {
     return this.cameras[this.index].fovY;
   }
@@ -141,8 +177,8 @@ export class CameraRig {
     this.moved = true;
   }
 
-  private takeOver(m: ArrayLike<number>): void {
-    this.orbit.setFromCameraMatrix(m);
+  private takeOver(m: ArrayLike<number>, focus?: number): void {
+    this.orbit.setFromCameraMatrix(m, focus);
     this.flyer.setFromCameraMatrix(m);
   }
 

@@ -1,6 +1,7 @@
 // The viewport's floating tool bar: manipulator kind (translate / rotate /
-// scale), world or parent space, the grid, and the camera (previous / next
-// scene camera, its name, orbit or fly navigation). Every control reports the
+// scale), world or parent space, the grid, the camera (previous / next
+// scene camera, its name, orbit or fly navigation) and framing (frame the
+// selection, frame the whole scene). Every control reports the
 // Action its key triggers and shows its state with aria-pressed.
 // Invariants: exactly one manipulator button and one navigation button is
 // pressed; camera names are text only.
@@ -44,6 +45,10 @@ export class ViewBar {
         this.camera,
         button('›', 'Next scene camera (=)', act('next-camera'), { attrs: { 'aria-label': 'Next camera' } }),
         ...Object.values(this.navs),
+      ]),
+      el('div', { class: 'group', attrs: { role: 'group', 'aria-label': 'Framing' } }, [
+        button('Frame', 'Frame the selection over its animation (.)', act('frame-selected'), { testid: 'frame-selected' }),
+        button('All', 'Frame the whole scene over its animation (,)', act('frame-all'), { testid: 'frame-all' }),
       ]),
     ]);
   }
