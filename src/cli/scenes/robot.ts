@@ -1,20 +1,27 @@
 // Example: a robot walking across a floor (a hierarchy of 8 objects). The
 // Hips pivot carries the body, head and limbs; each limb is keyed as a turn
 // about its joint (hip or shoulder), so the whole walk is keyframed matrices.
-// Keys every 3 frames over a 24-frame stride; 4 strides from z = -5.4 to 5.4.
+// Keys every 12 frames at the walk's four poses (left contact, passing, right
+// contact, passing) over a 48-frame stride, two strides across the floor.
+// The turns between keys are large (legs 38°, arms 70°), so the modes differ
+// visibly: linear-matrix shrinks a limb halfway between keys, catmull-rom
+// eases into the extremes where polar-slerp turns at constant speed.
 import { type M4, type ObjectSpec, axisAngle, camera, every, makeScene, mul, trs } from './build';
 import type { Scene } from '../../scene';
 
-const STRIDE = 24;
+const STRIDE = 48;
+const KEY_STEP = 12;
 const END = 96;
 const LEG = 1.6;
 const ARM = 1.2;
-const SWING = 24; // degrees at full stride
-const DISTANCE = 10.8;
+const SWING = 38; // leg turn (degrees) at a contact pose
+const ARM_SWING = 70;
+/** Two strides of four steps, each as long as the legs' span at contact. */
+const DISTANCE = (2 * END / STRIDE) * 2 * LEG * Math.sin((SWING * Math.PI) / 180);
 
-/** Leg or arm swing (degrees) at frame f; right side is the opposite phase. */
+/** Leg or arm swing (degrees) at frame f: the amplitude at a contact pose, 0 when passing; the right side is the opposite phase. */
 function swing(f: number, amplitude: number): number {
-  return amplitude * Math.sin((2 * Math.PI * f) / STRIDE);
+  return Math.round(amplitude * Math.cos((2 * Math.PI * f) / STRIDE) * 1e9) / 1e9;
 }
 
 /** A limb of `length` hanging from `joint`, turned `deg` about x, drawn as a cylinder of radius r. */
@@ -26,16 +33,16 @@ function limb(joint: [number, number, number], deg: number, length: number, r: n
 function limbObject(name: string, joint: [number, number, number], sign: number, amplitude: number, length: number, r: number): ObjectSpec {
   return {
     name, parent: 'Hips', mesh: 'Cylinder', material: 'Joint',
-    keys: every(3, END).map((f) => [f, limb(joint, sign * swing(f, amplitude), length, r)]),
+    keys: every(KEY_STEP, END).map((f) => [f, limb(joint, sign * swing(f, amplitude), length, r)]),
   };
 }
 
-/** Hips: forward along +z, bobbing so the standing foot stays on the floor, a slight sway. */
+/** Hips: forward along +z, low at contact and high when passing so the feet stay on the floor, swaying toward the standing leg. */
 function hips(f: number): M4 {
   const legTurn = (swing(f, SWING) * Math.PI) / 180;
   const y = LEG * Math.cos(legTurn) + 0.05;
   const z = -DISTANCE / 2 + (DISTANCE * f) / END;
-  return trs([0, y, z], axisAngle([0, 1, 0], 4 * Math.sin((2 * Math.PI * f) / STRIDE)));
+  return trs([0, y, z], axisAngle([0, 1, 0], 8 * Math.sin((2 * Math.PI * f) / STRIDE)));
 }
 
 /** The robot scene. */
@@ -52,7 +59,7 @@ export function robot(): Scene {
     ],
     objects: [
       { name: 'Floor', mesh: 'Plane', material: 'Floor', matrix: trs([0, 0, 0], undefined, [16, 1, 16]) },
-      { name: 'Hips', mesh: null, keys: every(3, END).map((f) => [f, hips(f)]) },
+      { name: 'Hips', mesh: null, keys: every(KEY_STEP, END).map((f) => [f, hips(f)]) },
       { name: 'Body', parent: 'Hips', mesh: 'Cube', material: 'Steel', matrix: trs([0, 0.8, 0], undefined, [1.1, 1.4, 0.6]) },
       {
         name: 'Head', parent: 'Hips', mesh: 'Sphere', material: 'Visor', interpolation: 'catmull-rom',
@@ -60,13 +67,13 @@ export function robot(): Scene {
       },
       limbObject('Left leg', [0.32, 0, 0], 1, SWING, LEG, 0.34),
       limbObject('Right leg', [-0.32, 0, 0], -1, SWING, LEG, 0.34),
-      limbObject('Left arm', [0.72, 1.35, 0], -1, 18, ARM, 0.24),
-      limbObject('Right arm', [-0.72, 1.35, 0], 1, 18, ARM, 0.24),
+      limbObject('Left arm', [0.72, 1.35, 0], -1, ARM_SWING, ARM, 0.24),
+      limbObject('Right arm', [-0.72, 1.35, 0], 1, ARM_SWING, ARM, 0.24),
     ],
     cameras: [
-      camera('Three-quarter', [9.5, 4.4, 8.5], [0, 1.2, -0.5], 45),
-      camera('Side', [17, 2.6, 0], [0, 1.3, 0], 40),
-      camera('Front', [2.5, 3, 14], [0, 1.5, 0], 40),
+      camera('Three-quarter', [6.4, 3.7, 7.7], [-0.7, 1.3, 0.9], 45),
+      camera('Side', [15.6, 3.1, 0.1], [0, 1.9, 0.1], 40),
+      camera('Front', [1.3, 2.5, 10.3], [-0.5, 1.4, 0.15], 40),
     ],
     lights: [
       { name: 'Key', position: [6, 10, 7], color: [1, 0.96, 0.9], intensity: 1 },

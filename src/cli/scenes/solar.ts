@@ -36,9 +36,9 @@ export function solar(): Scene {
       { name: 'Mars', parent: 'Mars orbit', mesh: 'Sphere', material: 'Mars', matrix: trs([14, 0, 0], undefined, [1.1, 1.1, 1.1]) },
     ],
     cameras: [
-      camera('Overview', [0, 13, 25], [0, -1, 0], 45),
-      camera('Top', [0, 40, 0.001], [0, 0, 0], 45, [0, 0, -1]),
-      camera('Low', [24, 3, 16], [0, 0, 0], 40),
+      camera('Overview', [-0.2, 25.1, 30.2], [-0.2, -1.5, -0.4], 45),
+      camera('Top', [0, 38.5, -1.699], [0, 0, -1.7], 45, [0, 0, -1]),
+      camera('Low', [34.3, 4, 20.7], [0.3, -0.3, -2], 40),
     ],
     lights: [
       { name: 'Sunlight', position: [0, 0, 0], color: [1, 0.95, 0.85], intensity: 1 },

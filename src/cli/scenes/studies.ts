@@ -51,7 +51,7 @@ export function shear(): Scene {
       ] },
       { name: 'Tower top', parent: 'Tower', mesh: 'Sphere', material: 'Gold', matrix: trs([0, 0.8, 0], undefined, [0.8, 0.4, 0.8]) },
     ],
-    cameras: [camera('Front', [0, 6, 15], [0, 1, -0.5], 45), camera('Above', [8, 12, 10], [0, 0.5, -1], 45)],
+    cameras: [camera('Front', [0.3, 8.4, 10.9], [0.3, 1.3, -1], 45), camera('Above', [6, 8.4, 6.7], [0.6, 0.7, -0.75], 45)],
     lights: LIGHTS,
   });
 }
@@ -71,7 +71,7 @@ export function mirror(): Scene {
       { name: 'Flip', mesh: 'Letter F', material: 'Red', keys: [[0, f(0, 0, 1)], [48, f(0, 0, -1)], [96, f(0, 0, 1)]] },
       { name: 'Mirrored turn', mesh: 'Letter F', material: 'Green', keys: [[0, f(4, 0, -1)], [48, f(4, 120, -1)], [96, f(4, 0, -1)]] },
     ],
-    cameras: [camera('Front', [0, 4.5, 15], [0, 1.1, 0], 45), camera('Behind', [3, 5, -14], [0, 1.1, 0], 45)],
+    cameras: [camera('Front', [0, 3.8, 12.3], [0, 1.06, 0], 45), camera('Behind', [2.8, 4.2, -11.6], [0.3, 0.9, 0], 45)],
     lights: LIGHTS,
   });
 }
@@ -95,7 +95,7 @@ export function turn(): Scene {
         keys: [[0, pointer(-4.5 + 3 * i, 0)], [48, pointer(-4.5 + 3 * i, 180)], [96, pointer(-4.5 + 3 * i, 0)]] as [number, M4][],
       })),
     ],
-    cameras: [camera('Three-quarter', [11, 8, 11], [0, 0.6, 0], 45), camera('Top', [0, 18, 0.001], [0, 0, 0], 45, [0, 0, -1])],
+    cameras: [camera('Three-quarter', [7.4, 5.7, 9], [-0.3, 0.5, 1.3], 45), camera('Top', [0, 16, 0.62], [0, 1, 0.61], 45, [0, 0, -1])],
     lights: LIGHTS,
   });
 }
@@ -129,7 +129,7 @@ export function spline(): Scene {
       { name: 'Key markers', mesh: null, matrix: trs([0, 0, 0]) },
       ...keys.map(([frame, m]) => ({ name: `Key ${frame}`, parent: 'Key markers', mesh: 'Sphere', material: 'Marker', matrix: trs([m[12], m[13], m[14]], undefined, [0.22, 0.22, 0.22]) })),
     ],
-    cameras: [camera('Overview', [0, 11, 19], [0, 2.2, 0], 45), camera('Low', [17, 3, 11], [0, 2.4, 0], 45)],
+    cameras: [camera('Overview', [0.1, 18, 18.6], [0.1, 2.6, 0.2], 45), camera('Low', [17.5, 3.5, 9.9], [0.6, 2.9, -1], 45)],
     lights: LIGHTS,
   });
 }
