@@ -17,6 +17,17 @@ describe('matchBinding', () => {
     for (const [key, act] of Object.entries(expected)) expect(action(ev(key)), key).toBe(act);
   });
 
+  it('frames with keys the original framework did not use: . (selection) and , (whole scene), no repeat', () => {
+    expect(action(ev('.'))).toBe('frame-selected');
+    expect(action(ev(','))).toBe('frame-all');
+    expect(action(ev('.', { repeat: true }))).toBeNull();
+    expect(action(ev('.', { ctrlKey: true }))).toBeNull();
+    const original = ['[', ']', 'n', 'm', '\\', "'", 'g', 't', 'r', 'y', 'p', '=', '-', 'w', 'a', 's', 'd', 'q', 'e', 'o', 'f', ' '];
+    for (const b of BINDINGS.filter((b) => b.action.startsWith('frame-'))) {
+      for (const k of b.keys) expect(original, k).not.toContain(k);
+    }
+  });
+
   it('needs Ctrl for open, save, undo and redo, and Ctrl never triggers plain keys', () => {
     expect(action(ev('o', { ctrlKey: true }))).toBe('open');
     expect(action(ev('s', { ctrlKey: true }))).toBe('save');
