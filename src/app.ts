@@ -11,7 +11,7 @@
 import type { Mode } from './anim';
 import { Renderer, createKeyState, setKey } from './render';
 import { runAction } from './ui/actions/actions';
-import type { ActionHost } from './ui/actions/host';
+import type { ActionHost, ViewControl } from './ui/actions/host';
 import { DropZone } from './ui/files/files';
 import { DEFAULT_SCENE, listExamples } from './ui/files/loader';
 import { SceneFiles } from './ui/files/open';
@@ -33,6 +33,7 @@ import { SessionStore, type SceneChange } from './ui/session/store';
 import { WorkKeeper } from './ui/storage/keeper';
 import { CameraRig } from './ui/viewport/camerarig';
 import { DrawList, type OverlayProvider } from './ui/viewport/drawlist';
+import { Framer } from './ui/viewport/framer';
 import { ManipulatorTool } from './ui/viewport/manipulator';
 import { buildMeshes } from './ui/viewport/meshes';
 import { ViewBar } from './ui/viewport/viewbar';
@@ -57,7 +58,7 @@ export class Studio implements ActionHost {
   readonly tool = new ManipulatorTool();
   readonly clock = new PlayClock();
   readonly files: SceneFiles;
-  readonly view = { grid: true };
+  readonly view: ViewControl = { grid: true, frame: (target) => this.framer.frameView(target) };
   /** Extra drawing (ghosts, motion paths) contributed to each redrawn frame. */
   readonly overlays: OverlayProvider[] = [];
   /** Issue 5's views: ghosts, motion path, compare view, speed plot (src/ui/viz). */
@@ -79,6 +80,7 @@ export class Studio implements ActionHost {
   private readonly tickFn = (now: number) => this.tick(now);
   private readonly keySink = (code: string, down: boolean) => void setKey(this.keyState, code, down);
   private flying = false;
+  private readonly framer: Framer;
 
   constructor(root: HTMLElement) {
     const act = (a: Action) => runAction(this, a);
@@ -118,6 +120,7 @@ export class Studio implements ActionHost {
       if (e.key === 'Escape' && this.help.open) this.help.close();
     });
     new ViewportInput(this.layout.canvas, this, this.draw, this.renderer);
+    this.framer = new Framer(store, this.rig, this.draw, this.layout.canvas);
     this.panels = new PanelSync(store, this);
     store.changed.subscribe((c) => this.sceneChanged(c));
     store.selection.subscribe((i) => {
@@ -156,10 +159,12 @@ export class Studio implements ActionHost {
 
   /** Sets the pane layout: one pane per entry (null: the live scene; a Mode: that interpolation). */
   setPaneModes(modes: readonly (Mode | null)[]): void {
+    const was = this.draw.paneModes.length > 1;
     this.draw.layout(modes);
     this.draw.setSelected(this.store.selected);
     this.layout.setPanes(modes);
     this.dirty = true;
+    this.framer.panesChanged(was);
   }
 
   /** Moves to an integer frame (clamped), re-anchoring playback. */
@@ -224,9 +229,11 @@ export class Studio implements ActionHost {
     this.tool.cancel();
     this.clock.stop();
     this.toolbar.setPlaying(false);
-    this.renderer.setMeshes(buildMeshes(scene));
+    const meshes = buildMeshes(scene);
+    this.renderer.setMeshes(meshes);
     this.draw.setScene(scene, engine);
     this.rig.setCameras(scene.cameras);
+    this.framer.installed(meshes);
     this.shownFrame = Number.NaN;
     this.syncTools();
   }

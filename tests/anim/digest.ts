@@ -7,7 +7,9 @@
 // BEFORE per-key easing existed, from the code of that time:
 //   npx tsx tests/anim/digest.ts --write
 // Never regenerate it to make a failing test pass: a difference means the
-// linear path changed its output.
+// linear path changed its output. When an example scene itself changes (the
+// robot was re-keyed for issue 8), regenerate its digests with the pre-easing
+// code (commit 03bf837) run on the new scene files, never with today's code.
 import { createHash } from 'node:crypto';
 import { readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
