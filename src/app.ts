@@ -31,6 +31,7 @@ import { PlayClock, clampFrame, wrapFrame } from './ui/session/playback';
 import { SessionStore, type SceneChange } from './ui/session/store';
 import { CameraRig } from './ui/viewport/camerarig';
 import { DrawList, type OverlayProvider } from './ui/viewport/drawlist';
+import { markDrawn } from './ui/viewport/drawnstate';
 import { ManipulatorTool } from './ui/viewport/manipulator';
 import { buildMeshes } from './ui/viewport/meshes';
 import { ViewBar } from './ui/viewport/viewbar';
@@ -303,7 +304,7 @@ export class Studio implements ActionHost {
     const frame = this.draw.build(this.width, this.height, this.stamp, this.view.grid, this.rig.matricesFn, manip, this.overlays, sel);
     this.renderer.render(frame);
     this.dirty = false;
-    document.body.dataset.ready = 'true';
+    markDrawn(this.layout.canvas, Math.round(s.engine.frame));
   }
 
   /** Markers, inspector facts and key state of the selection (after a selection change or an edit). */
