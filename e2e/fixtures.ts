@@ -1,10 +1,13 @@
 // Shared Playwright fixture: every spec fails on a console error or an
 // uncaught page error. Import `test` and `expect` from here, not from
-// @playwright/test.
+// @playwright/test. Tests wait for the page, never for the wall clock
+// (docs/testing.md): `test.use({ pageClock: true })` installs Playwright's fake
+// clock before the test's first navigation; `pauseClock` then freezes it so the
+// test alone moves time (`page.clock.fastForward` / `runFor`).
 import { test as base, expect, type Page } from '@playwright/test';
 import { inflateSync } from 'node:zlib';
 
-export const test = base.extend<{ failOnConsoleErrors: void }>({
+export const test = base.extend<{ failOnConsoleErrors: void; pageClock: boolean; installPageClock: void }>({
   failOnConsoleErrors: [
     async ({ page }, use) => {
       const problems: string[] = [];
@@ -17,9 +20,41 @@ export const test = base.extend<{ failOnConsoleErrors: void }>({
     },
     { auto: true },
   ],
+  /** Whether the page runs on Playwright's fake clock (Date, timers, requestAnimationFrame, performance). */
+  pageClock: [false, { option: true }],
+  installPageClock: [
+    async ({ page, pageClock }, use) => {
+      // Installed before any navigation (beforeEach hooks run after auto fixtures); the clock
+      // runs at the real rate until pauseClock, so the page loads and draws as usual.
+      if (pageClock) await page.clock.install({ time: CLOCK_START });
+      await use();
+    },
+    { auto: true },
+  ],
 });
 
 export { expect };
+
+/** Where the fake clock starts (`pageClock`): a fixed date, so the page's Date is the same in every run. */
+export const CLOCK_START = Date.UTC(2026, 0, 1);
+
+/**
+ * Freezes the page's fake clock (installed by `pageClock`): from here on no timer
+ * and no animation frame runs until the test moves time. It pauses at CLOCK_START
+ * plus an hour, always ahead of the running fake clock (a test times out long
+ * before), so every pending timer, and the one pending animation frame, fires once
+ * as the clock jumps there. After it, performance.now() in the page is a whole
+ * number of milliseconds and stands still.
+ */
+export async function pauseClock(page: Page): Promise<void> {
+  await page.clock.pauseAt(CLOCK_START + 3_600_000);
+}
+
+/** A PNG of the viewport canvas as last drawn, read at once (for a paused clock; the buffer is preserved). */
+export async function canvasNow(page: Page): Promise<Buffer> {
+  const url = await page.evaluate(() => (document.getElementById('viewport') as HTMLCanvasElement).toDataURL('image/png'));
+  return Buffer.from(url.slice(url.indexOf(',') + 1), 'base64');
+}
 
 // ---- studio helpers (e2e/studio-*.spec.ts) ----
 
@@ -75,15 +110,36 @@ export async function waitReady(page: Page): Promise<void> {
   await expect(page.locator('body[data-ready=true]')).toBeAttached();
 }
 
-/** The current frame as the page shows it. */
-export async function currentFrame(page: Page): Promise<number> {
-  return Number(await page.getByTestId('current-frame').textContent());
+/** Waits until the page shows `frame`: the current-frame read-out and the frame the viewport last drew. */
+export async function expectFrame(page: Page, frame: number): Promise<void> {
+  await expect(page.getByTestId('current-frame')).toHaveText(String(frame));
+  await expect(page.locator('canvas#viewport')).toHaveAttribute('data-frame', String(frame));
 }
 
 /** The frames of the visible keyframe markers (selected object), sorted. */
 export async function markerFrames(page: Page): Promise<number[]> {
   const frames = await page.getByTestId('keyframe-marker').evaluateAll((els) => els.map((e) => Number(e.getAttribute('data-frame'))));
   return frames.sort((a, b) => a - b);
+}
+
+/** Waits until the keyframe markers (selected object) sit at exactly `frames`. */
+export async function expectMarkers(page: Page, frames: number[]): Promise<void> {
+  await expect.poll(() => markerFrames(page), { message: 'keyframe markers' }).toEqual([...frames].sort((a, b) => a - b));
+}
+
+/**
+ * Runs `action` and waits until the viewport has drawn after it (the action must ask for a
+ * redraw). The count is taken two animation frames after earlier input, so a redraw that
+ * input asked for is not mistaken for the action's. Needs a running clock.
+ */
+export async function drawnAfter(page: Page, action: () => Promise<void>): Promise<void> {
+  const canvas = page.locator('canvas#viewport');
+  const before = await page.evaluate(() => new Promise<number>((done) => {
+    requestAnimationFrame(() => requestAnimationFrame(() => done(Number(document.getElementById('viewport')!.dataset.draws))));
+  }));
+  await action();
+  await expect.poll(async () => Number(await canvas.getAttribute('data-draws')), { message: 'the viewport should redraw' })
+    .toBeGreaterThan(before);
 }
 
 /** Selects an object through the outliner. */

@@ -1,6 +1,6 @@
 // The 2D lab (lab.html): type poses, pick presets, move t, read the matrices
 // and factors, drag a handle, play; golden screenshots at 1024x640.
-import { test, expect } from './fixtures';
+import { pauseClock, test, expect } from './fixtures';
 import type { Page } from '@playwright/test';
 
 async function open(page: Page): Promise<void> {
@@ -84,6 +84,7 @@ test('stretch vs turned stretch, shear and mirror presets', async ({ page }) => 
 test('dragging the handle of M1\'s first column edits M1', async ({ page }) => {
   await open(page);
   await page.getByTestId('lab-preset').selectOption('stretch-swap');
+  await expect(page.getByTestId('lab-m1')).toHaveValue('0.5 0 0 1.5'); // the preset is in: its reach is set
   const canvas = page.getByTestId('lab-linear');
   const box = (await canvas.boundingBox())!;
   const reach = Number(await canvas.getAttribute('data-reach'));
@@ -100,17 +101,43 @@ test('dragging the handle of M1\'s first column edits M1', async ({ page }) => {
   await expect(page.getByTestId('lab-m0')).toHaveValue('1.5 0 0 0.5');
 });
 
-test('play moves t and pauses', async ({ page }) => {
+test.describe('under the page clock', () => {
+  test.use({ pageClock: true });
+
+  test('play sweeps t by the clock (2 s from 0 to 1), turns at 1 and pauses', async ({ page }) => {
+    await open(page);
+    await pauseClock(page);
+    const play = page.getByTestId('lab-play');
+    const t = page.getByTestId('lab-t');
+    const polar = page.getByTestId('lab-matrix-polar');
+    await expect(play).toHaveAttribute('aria-pressed', 'false');
+    await expect(t).toHaveValue('0.5');
+    await expect(polar).toHaveText('0.7071 -0.7071 0.7071 0.7071'); // the 90° turn at t = 0.5
+    await play.click();
+    await expect(play).toHaveAttribute('aria-pressed', 'true');
+    // Each fastForward runs the one pending animation frame at the new time; the first starts the sweep.
+    await page.clock.fastForward(500);
+    await expect(t).toHaveValue('0.5');
+    await page.clock.fastForward(500); // 0.5 s: t += 0.25
+    await expect(t).toHaveValue('0.75');
+    await expect(polar).toHaveText('0.3827 -0.9239 0.9239 0.3827'); // turned 67.5°
+    await page.clock.fastForward(1000); // would pass 1: held at 1, then back
+    await expect(t).toHaveValue('1');
+    await expect(polar).toHaveText('0 -1 1 0');
+    await page.clock.fastForward(500);
+    await expect(t).toHaveValue('0.75');
+    await play.click();
+    await expect(play).toHaveAttribute('aria-pressed', 'false');
+    await expect(play).toHaveText('Play');
+    await page.clock.fastForward(1000); // paused: t holds
+    await expect(t).toHaveValue('0.75');
+  });
+});
+
+test('Space plays and pauses unless a field uses it', async ({ page }) => {
   await open(page);
   const play = page.getByTestId('lab-play');
   await expect(play).toHaveAttribute('aria-pressed', 'false');
-  const before = await page.getByTestId('lab-matrix-polar').textContent();
-  await play.click();
-  await expect(play).toHaveAttribute('aria-pressed', 'true');
-  await expect.poll(() => page.getByTestId('lab-matrix-polar').textContent()).not.toBe(before);
-  await play.click();
-  await expect(play).toHaveAttribute('aria-pressed', 'false');
-  await expect(play).toHaveText('Play');
   await page.getByTestId('lab-t').focus();
   await page.keyboard.press(' ');
   await expect(play).toHaveAttribute('aria-pressed', 'true');

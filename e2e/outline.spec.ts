@@ -2,7 +2,7 @@
 // selected object moves. The outline mask is cleared only around the
 // selection's screen rectangle; stale mask just outside it once drew a streak
 // of the old silhouette. The same frame reached two ways must look the same.
-import { test, expect } from './fixtures';
+import { expectFrame, test, expect } from './fixtures';
 import type { Page } from '@playwright/test';
 
 const SCENE = {
@@ -35,10 +35,12 @@ async function select(page: Page): Promise<void> {
   await expect(item).toHaveAttribute('aria-selected', 'true');
 }
 
+/** Steps with `]` from frame 0 (where the page opens) to `frame`. */
 async function stepTo(page: Page, frame: number): Promise<void> {
   await page.locator('canvas#viewport').hover({ position: { x: 5, y: 5 } });
-  for (let f = Number(await page.getByTestId('current-frame').textContent()); f < frame; f++) await page.keyboard.press(']');
-  await expect(page.getByTestId('current-frame')).toHaveText(String(frame));
+  await expectFrame(page, 0);
+  for (let f = 0; f < frame; f++) await page.keyboard.press(']');
+  await expectFrame(page, frame);
 }
 
 async function canvasImage(page: Page): Promise<Buffer> {

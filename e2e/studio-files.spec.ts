@@ -3,7 +3,7 @@
 // reload, the example menu, ?scene=, and names from files staying text.
 import type { JSHandle, Page } from '@playwright/test';
 import { formatErrors, parseScene, serializeScene } from '../src/scene';
-import { expect, markerFrames, openScene, selectObject, test, testScene, translation, waitReady } from './fixtures';
+import { expect, expectMarkers, openScene, selectObject, test, testScene, translation, waitReady } from './fixtures';
 
 /** The canonical text of a scene, as loading and re-serialising it gives. */
 function canonical(text: string, name = 'test.json'): string {
@@ -47,7 +47,7 @@ test('a dropped file opens, with a highlight while dragging', async ({ page }) =
   await expect(page.getByTestId('scene-name')).toHaveText('Robot walk');
   await drop(page, JSON.stringify(testScene({ name: 'Dropped' })), 'dropped.json');
   await expect(page.getByTestId('scene-name')).toHaveText('Dropped');
-  expect(await objectNames(page)).toEqual(['Box', 'Ball']);
+  await expect.poll(() => objectNames(page)).toEqual(['Box', 'Ball']);
   await expect(page.getByTestId('error')).toBeHidden();
 });
 
@@ -98,7 +98,7 @@ test('a bad file shows the validator\'s messages and leaves the scene untouched'
   await expect(page.getByTestId('scene-name')).toHaveText('Test');
   await expect(page.getByTestId('current-frame')).toHaveText('1');
   await expect(page.locator('[data-testid=object-item][data-name=Box]')).toHaveAttribute('aria-selected', 'true');
-  expect(await markerFrames(page)).toEqual([0, 10, 20]);
+  await expectMarkers(page, [0, 10, 20]);
 
   await drop(page, '{ "format": "inbetween-scene", oops', 'broken.json');
   await expect(error).toContainText('broken.json: (root): not valid JSON');
@@ -120,7 +120,7 @@ test('a reload restores the autosave (scene, frame, selection); the examples men
   await expect(page.getByTestId('scene-name')).toHaveText('Session');
   await expect(page.getByTestId('current-frame')).toHaveText('7');
   await expect(page.locator('[data-testid=object-item][data-name=Box]')).toHaveAttribute('aria-selected', 'true');
-  expect(await markerFrames(page)).toEqual([0, 7, 10, 20]);
+  await expectMarkers(page, [0, 7, 10, 20]);
   await expect(page.getByTestId('status')).toContainText('Restored');
 
   const examples = page.getByTestId('examples');
@@ -161,6 +161,6 @@ test('a hostile object name stays text', async ({ page }) => {
   await item.locator('> .row').click();
   await expect(page.getByTestId('inspector').locator('.object-name')).toHaveText(hostile);
   await expect(page.getByTestId('scene-name')).toHaveText(`<b>${hostile}</b>`);
-  expect(await page.locator('img, b').count()).toBe(0);
+  await expect(page.locator('img, b')).toHaveCount(0);
   await expect(page).toHaveTitle(`<b>${hostile}</b> — Inbetween`);
 });

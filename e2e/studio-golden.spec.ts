@@ -2,7 +2,7 @@
 // scenes at two frames each (the whole page), and each scene under every
 // other interpolation mode (the viewport).
 import type { Page } from '@playwright/test';
-import { expect, test, waitReady } from './fixtures';
+import { drawnAfter, expect, expectFrame, test, waitReady } from './fixtures';
 
 const SCENES = [
   { file: 'robot.json', frames: [10, 40] },
@@ -20,7 +20,7 @@ async function open(page: Page, file: string): Promise<void> {
 /** Steps with `]` from frame `from` to frame `to`. */
 async function step(page: Page, from: number, to: number): Promise<void> {
   for (let i = from; i < to; i++) await page.keyboard.press(']');
-  await expect(page.getByTestId('current-frame')).toHaveText(String(to));
+  await expectFrame(page, to);
 }
 
 for (const { file, frames } of SCENES) {
@@ -39,8 +39,10 @@ for (const { file, frames } of SCENES) {
     const select = page.getByTestId('interpolation');
     const initial = await select.inputValue();
     for (const mode of MODES.filter((m) => m !== initial)) {
-      await select.selectOption(mode);
-      await page.keyboard.press('Escape');
+      await drawnAfter(page, async () => {
+        await select.selectOption(mode);
+        await page.keyboard.press('Escape');
+      });
       await expect(page.locator('canvas#viewport')).toHaveScreenshot(`${stem}-${frames[0]}-${mode}.png`);
     }
   });

@@ -1,12 +1,15 @@
 // Every key binding of design.md 3.4, pressed as real keys in the real page.
+// Playback and the timed keys (Shift's fly delay) run under Playwright's
+// paused fake clock, so they assert exact frames whatever the machine's speed.
+import type { Page } from '@playwright/test';
 import {
-  canvasShot, currentFrame, expect, expectCanvasChange, markerFrames, openScene, projectToPage, selectObject, test,
-  testScene, type TestCamera,
+  canvasNow, canvasShot, expect, expectCanvasChange, expectFrame, expectMarkers, openScene, pauseClock, projectToPage,
+  selectObject, test, testScene, type TestCamera,
 } from './fixtures';
 
 const scene = testScene();
 const front = (scene.cameras as TestCamera[])[0];
-const pressed = (page: import('@playwright/test').Page, id: string) => page.getByTestId(id);
+const pressed = (page: Page, id: string) => page.getByTestId(id);
 
 test.beforeEach(async ({ page }) => {
   await openScene(page, scene);
@@ -20,16 +23,16 @@ test('[ and ] step frames with wrap-around; Home and End jump to the ends', asyn
   await expect(page.getByTestId('current-frame')).toHaveText('0');
   await page.keyboard.press(']');
   await page.keyboard.press(']');
-  await expect(page.getByTestId('current-frame')).toHaveText('2');
+  await expectFrame(page, 2); // the read-out and the frame the viewport drew
   await page.keyboard.press('End');
-  await expect(page.getByTestId('current-frame')).toHaveText('30');
+  await expectFrame(page, 30);
   await page.keyboard.press('Home');
   await expect(page.getByTestId('current-frame')).toHaveText('0');
 });
 
 test('{ and } jump between the selected object\'s keyframes', async ({ page }) => {
   await selectObject(page, 'Box');
-  expect(await markerFrames(page)).toEqual([0, 10, 20]);
+  await expectMarkers(page, [0, 10, 20]);
   await page.keyboard.press('}');
   await expect(page.getByTestId('current-frame')).toHaveText('10');
   await page.keyboard.press('}');
@@ -48,22 +51,22 @@ test('n keys the pose, m removes the key (the last one stays), Ctrl+Z / Ctrl+Shi
   for (let i = 0; i < 5; i++) await page.keyboard.press(']');
   await page.keyboard.press('n');
   await expect(page.getByTestId('keyframe-marker')).toHaveCount(4);
-  expect(await markerFrames(page)).toEqual([0, 5, 10, 20]);
+  await expectMarkers(page, [0, 5, 10, 20]);
   await page.keyboard.press('Control+z');
-  expect(await markerFrames(page)).toEqual([0, 10, 20]);
+  await expectMarkers(page, [0, 10, 20]);
   await page.keyboard.press('Control+Shift+Z');
-  expect(await markerFrames(page)).toEqual([0, 5, 10, 20]);
+  await expectMarkers(page, [0, 5, 10, 20]);
   await page.keyboard.press('m');
-  expect(await markerFrames(page)).toEqual([0, 10, 20]);
+  await expectMarkers(page, [0, 10, 20]);
   await page.keyboard.press('Control+z');
-  expect(await markerFrames(page)).toEqual([0, 5, 10, 20]);
+  await expectMarkers(page, [0, 5, 10, 20]);
   // The child has a single key (at 0): m leaves it.
   await selectObject(page, 'Ball');
   await page.keyboard.press('Home');
-  expect(await markerFrames(page)).toEqual([0]);
+  await expectMarkers(page, [0]);
   await page.keyboard.press('m');
   await expect(page.getByTestId('status')).toContainText('last key stays');
-  expect(await markerFrames(page)).toEqual([0]);
+  await expectMarkers(page, [0]);
 });
 
 test('a pose typed in the inspector is keyed by n and both undo', async ({ page }) => {
@@ -76,10 +79,10 @@ test('a pose typed in the inspector is keyed by n and both undo', async ({ page 
   await tx.press('Escape');
   await expect(page.getByTestId('key-state')).toContainText('unkeyed pose');
   await page.keyboard.press('n');
-  expect(await markerFrames(page)).toEqual([0, 10, 20, 30]);
+  await expectMarkers(page, [0, 10, 20, 30]);
   await expect(tx).toHaveValue('4.5');
   await page.keyboard.press('Control+z'); // the key goes, the pose stays
-  expect(await markerFrames(page)).toEqual([0, 10, 20]);
+  await expectMarkers(page, [0, 10, 20]);
   await expect(tx).toHaveValue('4.5');
   await page.keyboard.press('Control+z'); // the pose goes
   await expect(tx).toHaveValue('2');
@@ -161,17 +164,6 @@ test('w a s d, Space / Shift, q / e and the arrows fly the camera', async ({ pag
     shot = await expectCanvasChange(page, shot);
     await page.keyboard.up(key);
   }
-  // Shift as part of a chord ({) does not fly.
-  await page.keyboard.press('Home');
-  await page.keyboard.press('=');
-  await page.keyboard.press('-');
-  const still = await canvasShot(page);
-  await page.keyboard.down('Shift');
-  await page.keyboard.press('?');
-  await expect(page.getByTestId('help')).toBeVisible();
-  await page.keyboard.press('?');
-  await page.keyboard.up('Shift');
-  expect((await canvasShot(page)).equals(still)).toBe(true);
 });
 
 test('right-click and Ctrl+click pick; the outliner selects', async ({ page }) => {
@@ -191,25 +183,66 @@ test('right-click and Ctrl+click pick; the outliner selects', async ({ page }) =
   await expect(page.getByTestId('keyframe-marker')).toHaveCount(1);
 });
 
-test('\\ plays at the scene fps by the clock and pauses', async ({ page }) => {
-  await openScene(page, testScene({ timeline: { fps: 24, start: 0, end: 200, interpolation: 'polar-slerp' } }), 'long.json');
-  await page.evaluate(() => {
-    const w = window as unknown as { playTimes: number[] };
-    w.playTimes = [];
-    window.addEventListener('keydown', (e) => { if (e.key === '\\') w.playTimes.push(performance.now()); }, { capture: true });
+test.describe('under the page clock', () => {
+  test.use({ pageClock: true });
+
+  test('\\ plays at the scene fps by the clock, wraps at the end and pauses', async ({ page }) => {
+    await openScene(page, testScene({ timeline: { fps: 24, start: 0, end: 200, interpolation: 'polar-slerp' } }), 'long.json');
+    await pauseClock(page);
+    const play = page.getByTestId('play');
+    const shown = async () => Number(await page.getByTestId('current-frame').textContent());
+    await page.keyboard.press('\\'); // anchored at frame 0 at this instant of the paused clock
+    await expect(play).toHaveAttribute('aria-pressed', 'true');
+    // fastForward fires the pending animation frame once, exactly at the new time.
+    await page.clock.fastForward(1000);
+    await expectFrame(page, 24); // 1 s at 24 fps
+    await page.clock.fastForward(500);
+    await expectFrame(page, 36); // 1.5 s
+    // runFor plays every animation frame (16 ms apart): 300 ms more shows 42 or 43, never less, never ahead.
+    await page.clock.runFor(300);
+    await expect.poll(shown).toBeGreaterThanOrEqual(42);
+    await expect.poll(shown).toBeLessThanOrEqual(43);
+    await page.clock.fastForward(200); // 2 s after the press
+    await expectFrame(page, 48);
+    await page.keyboard.press('\\');
+    await expect(play).toHaveAttribute('aria-pressed', 'false');
+    await page.clock.fastForward(3000); // paused: time passes, the frame holds
+    await expectFrame(page, 48);
+    await page.keyboard.press('\\'); // re-anchored at 48
+    await page.clock.fastForward(1000);
+    await expectFrame(page, 72);
+    // 7 s after re-anchoring: 48 + 168 = 216 wraps in 0..200 (201 frames) to 15.
+    await page.clock.fastForward(6000);
+    await expectFrame(page, 15);
   });
-  await page.keyboard.press('\\');
-  await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'true');
-  await expect.poll(() => currentFrame(page), { timeout: 10_000 }).toBeGreaterThanOrEqual(24);
-  await page.keyboard.press('\\');
-  await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
-  const [t0, t1] = await page.evaluate(() => (window as unknown as { playTimes: number[] }).playTimes);
-  const expected = Math.floor(((t1 - t0) / 1000) * 24);
-  const shown = await currentFrame(page);
-  expect(shown).toBeLessThanOrEqual(expected);
-  expect(shown).toBeGreaterThanOrEqual(expected - 3);
-  await page.waitForFunction(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r(true)))));
-  expect(await currentFrame(page)).toBe(shown);
+
+  test('Shift flies down only when held alone for its delay, not as part of a chord', async ({ page }) => {
+    await page.keyboard.press('f');
+    await page.mouse.move(640, 300);
+    await pauseClock(page);
+    await page.clock.runFor(100);
+    const still = await canvasNow(page);
+    // Shift held 100 ms (under the 150 ms delay), then ? typed with it: a chord, no flight.
+    await page.keyboard.down('Shift');
+    await page.clock.runFor(100);
+    expect((await canvasNow(page)).equals(still), 'no flight before the delay').toBe(true);
+    await page.keyboard.press('?');
+    await expect(page.getByTestId('help')).toBeVisible();
+    await page.clock.runFor(500);
+    expect((await canvasNow(page)).equals(still), 'a chord never flies').toBe(true);
+    await page.keyboard.press('?');
+    await expect(page.getByTestId('help')).toBeHidden();
+    await page.keyboard.up('Shift');
+    await page.clock.runFor(100);
+    expect((await canvasNow(page)).equals(still)).toBe(true);
+    // Shift alone: still after 100 ms, flying once held past 150 ms.
+    await page.keyboard.down('Shift');
+    await page.clock.runFor(100);
+    expect((await canvasNow(page)).equals(still), 'held 100 ms').toBe(true);
+    await page.clock.runFor(100);
+    expect((await canvasNow(page)).equals(still), 'held 200 ms: flies down').toBe(false);
+    await page.keyboard.up('Shift');
+  });
 });
 
 test("' toggles the timeline's reveal-on-hover", async ({ page }) => {
@@ -254,7 +287,7 @@ test('no binding fires while typing in a field', async ({ page }) => {
   await page.keyboard.type(']]n g');
   await expect(tx).toHaveValue(/\]\]n g/);
   await expect(page.getByTestId('current-frame')).toHaveText('0');
-  expect(await markerFrames(page)).toEqual([0, 10, 20]);
+  await expectMarkers(page, [0, 10, 20]);
   await expect(pressed(page, 'grid')).toHaveAttribute('aria-pressed', 'true');
   await page.getByTestId('interpolation').focus();
   await page.keyboard.press('\\');

@@ -7,7 +7,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { createEngine, parseScene } from '../src/scene';
 import {
-  canvasShot, decodePng, expect, expectCanvasChange, openScene, pixelDifference, projectToPage, test, testScene, waitReady, type TestCamera,
+  canvasShot, decodePng, expect, expectCanvasChange, expectFrame, openScene, pixelDifference, projectToPage, test, testScene, waitReady, type TestCamera,
 } from './fixtures';
 
 const scenesDir = join(import.meta.dirname, '..', 'public', 'scenes');
@@ -36,7 +36,7 @@ async function pixels(page: Page): Promise<Uint8Array> {
 async function goToFrame(page: Page, frame: number): Promise<void> {
   await page.keyboard.press('Home');
   for (let i = 0; i < frame; i++) await page.keyboard.press(']');
-  await expect(page.getByTestId('current-frame')).toHaveText(String(frame));
+  await expectFrame(page, frame);
 }
 
 test('WebGL draws: background, lit objects, read back with readPixels', async ({ page }) => {
@@ -64,11 +64,12 @@ for (const [file, frame] of [['robot.json', 30], ['shear.json', 40], ['mirror.js
   test(`${file} at frame ${frame} is drawn exactly where the engine puts it`, async ({ page }) => {
     await page.goto(`/?scene=scenes/${file}`);
     await waitReady(page);
+    await expectFrame(page, 0);
     const start = await pixels(page);
     await goToFrame(page, frame);
     const animated = await pixels(page);
     await openScene(page, posedStatically(file, frame), `static-${file}`);
-    await expect(page.getByTestId('current-frame')).toHaveText('0');
+    await expectFrame(page, 0);
     const posed = await pixels(page);
     const total = posed.length / 4;
     expect(pixelDifference(animated, posed, 8), 'animated vs posed statically').toBeLessThanOrEqual(total * 0.0005);

@@ -1,7 +1,7 @@
 // The studio's widgets with the pointer and fields: timeline scrubbing, the
 // inspector's rotation / matrix / invalid fields, per-object mode and fps
 // edits (undoable), the outliner tree, focus after clicks, the 1024x640 layout.
-import { canvasShot, expect, expectCanvasChange, markerFrames, openScene, selectObject, test, testScene } from './fixtures';
+import { canvasShot, expect, expectCanvasChange, expectFrame, expectMarkers, openScene, pauseClock, selectObject, test, testScene } from './fixtures';
 
 test.beforeEach(async ({ page }) => {
   await openScene(page, testScene());
@@ -22,7 +22,7 @@ test('the timeline scrubs by click and drag; markers show the selection\'s keys'
   await page.mouse.up();
   await expect(page.getByTestId('keyframe-marker')).toHaveCount(0);
   await selectObject(page, 'Box');
-  expect(await markerFrames(page)).toEqual([0, 10, 20]);
+  await expectMarkers(page, [0, 10, 20]);
   await expect(page.getByTestId('timeline').getByText('10', { exact: true })).toBeVisible();
 });
 
@@ -62,6 +62,7 @@ test('the inspector edits rotation, stretch and raw matrix fields; bad text is r
 test('the object\'s own interpolation mode and the fps are undoable edits', async ({ page }) => {
   await selectObject(page, 'Box');
   for (let i = 0; i < 5; i++) await page.keyboard.press(']');
+  await expectFrame(page, 5);
   const before = await canvasShot(page);
   const own = page.getByTestId('object-interpolation');
   await own.selectOption('step');
@@ -100,13 +101,20 @@ test('clicking a button leaves the keys to the page (Space flies, it does not pr
   await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
 });
 
-test('the page at 1024x640', async ({ page }) => {
-  await page.setViewportSize({ width: 1024, height: 640 });
-  await selectObject(page, 'Box');
-  await page.keyboard.press("'");
-  await page.mouse.move(500, 300);
-  await expect(page.getByTestId('status')).toBeHidden({ timeout: 8000 });
-  await expect(page).toHaveScreenshot('studio-1024x640.png');
+test.describe('under the page clock', () => {
+  test.use({ pageClock: true });
+
+  test('the page at 1024x640, once the status message has faded', async ({ page }) => {
+    await page.setViewportSize({ width: 1024, height: 640 });
+    await selectObject(page, 'Box');
+    await page.keyboard.press("'");
+    await page.mouse.move(500, 300);
+    await pauseClock(page);
+    await page.clock.fastForward(5000); // past the 4 s of "Opened test.json"; the pending animation frame draws once
+    await expect(page.getByTestId('status')).toBeHidden();
+    await expect(page.locator('canvas#viewport')).toHaveAttribute('data-frame', '0');
+    await expect(page).toHaveScreenshot('studio-1024x640.png');
+  });
 });
 
 test('pressing the viewport or the timeline takes the focus out of a field', async ({ page }) => {

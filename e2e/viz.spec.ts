@@ -3,7 +3,7 @@
 // per mode, and golden screenshots of each view, on a small scene served by
 // the test: a box turning 90° about y every 10 frames while it moves from
 // x = -3 through (0, -2) in z to x = 3, a corner the modes round differently.
-import { test, expect } from './fixtures';
+import { expectFrame, test, expect } from './fixtures';
 import type { Page } from '@playwright/test';
 
 function ry(deg: number, x: number, z = 0): number[] {
@@ -67,7 +67,7 @@ test('compare view: one labelled pane per mode', async ({ page }) => {
   await page.getByTestId('compare').click();
   const panes = page.getByTestId('compare-pane');
   await expect(panes).toHaveCount(3);
-  expect(await panes.evaluateAll((els) => els.map((e) => e.getAttribute('data-mode'))))
+  await expect.poll(() => panes.evaluateAll((els) => els.map((e) => e.getAttribute('data-mode'))))
     .toEqual(['linear-matrix', 'polar-slerp', 'catmull-rom']);
   await expect(panes.nth(1)).toContainText('polar-slerp');
   await page.getByTestId('compare').click();
@@ -87,7 +87,7 @@ test('speed plot: 9°/frame under polar-slerp, a hump under linear-matrix, one l
   await page.getByTestId('interpolation').selectOption('linear-matrix');
   await expect(plot(page)).toHaveAttribute('data-modes', 'linear-matrix');
   await expect(plot(page)).toHaveAttribute('data-peak-angular', '11.31');
-  expect((await plot(page).screenshot()).equals(before)).toBe(false);
+  await expect.poll(async () => (await plot(page).screenshot()).equals(before), { message: 'the plot redraws' }).toBe(false);
   await page.getByTestId('compare').click();
   await expect(plot(page)).toHaveAttribute('data-modes', 'linear-matrix polar-slerp catmull-rom');
 });
@@ -97,7 +97,7 @@ test('posing updates the path and the plot live, as if the pose were keyed', asy
   await page.getByTestId('speed-toggle').click();
   await page.getByTestId('motion-path').click();
   for (let i = 0; i < 5; i++) await page.keyboard.press(']');
-  await expect(page.getByTestId('current-frame')).toHaveText('5');
+  await expectFrame(page, 5);
   await expect(plot(page)).toHaveAttribute('data-peak-linear', '0.36');
   const before = await page.locator('canvas#viewport').screenshot();
   // Lift the box from y = 0.5 to 2.5 at frame 5, unkeyed: each half of the first
@@ -106,7 +106,8 @@ test('posing updates the path and the plot live, as if the pose were keyed', asy
   await y.fill('2.5');
   await y.press('Enter');
   await expect(plot(page)).toHaveAttribute('data-peak-linear', '0.54');
-  expect((await page.locator('canvas#viewport').screenshot()).equals(before)).toBe(false);
+  await expect.poll(async () => (await page.locator('canvas#viewport').screenshot()).equals(before), { message: 'the path redraws' })
+    .toBe(false);
   // Leaving the frame drops the unkeyed pose: back to the keyed motion.
   await page.getByRole('button', { name: 'Next frame' }).click();
   await expect(page.getByTestId('current-frame')).toHaveText('6');
@@ -117,7 +118,7 @@ test('golden: ghosts', async ({ page }) => {
   await open(page);
   await page.getByTestId('ghosts').click();
   for (let i = 0; i < 5; i++) await page.keyboard.press(']');
-  await expect(page.getByTestId('current-frame')).toHaveText('5');
+  await expectFrame(page, 5);
   await expect(page).toHaveScreenshot('studio-ghosts.png');
 });
 
@@ -126,7 +127,7 @@ test('golden: motion path and speed plot', async ({ page }) => {
   await page.getByTestId('motion-path').click();
   await page.getByTestId('speed-toggle').click();
   for (let i = 0; i < 7; i++) await page.keyboard.press(']');
-  await expect(page.getByTestId('current-frame')).toHaveText('7');
+  await expectFrame(page, 7);
   await expect(page).toHaveScreenshot('studio-path.png');
 });
 
@@ -137,7 +138,7 @@ test('golden: compare view with paths, ghosts and the plot', async ({ page }) =>
   await page.getByTestId('ghosts').click();
   await page.getByTestId('speed-toggle').click();
   for (let i = 0; i < 5; i++) await page.keyboard.press(']');
-  await expect(page.getByTestId('current-frame')).toHaveText('5');
+  await expectFrame(page, 5);
   await expect(page.getByTestId('compare-pane')).toHaveCount(3);
   await expect(page).toHaveScreenshot('studio-compare.png');
 });
