@@ -14,7 +14,7 @@ export default defineConfig({
       },
     },
   },
-  server: { watch: { ignored: ['**/dist*/**', '**/test-results/**', '**/coverage/**'] } },
+  server: { watch: { ignored: ['**/dist*/**', '**/test-results*/**', '**/coverage/**'] } },
   preview: { port: 4173, strictPort: true },
   test: {
     include: ['tests/**/*.test.ts'],

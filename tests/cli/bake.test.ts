@@ -129,18 +129,23 @@ describe('bake arguments', () => {
   });
 });
 
-describe('bake as a process', () => {
+// Node itself with tsx's loader, not `npx tsx` (npm's start-up alone can take seconds on a loaded
+// machine). The timeout only ends a hang: each spawn compiles the CLI, slow under load, never wrong.
+const cli = [process.execPath, ['--import', 'tsx', 'src/cli/bake.ts']] as const;
+const root = join(import.meta.dirname, '../..');
+
+describe('bake as a process', { timeout: 120_000 }, () => {
   const dir = mkdtempSync(join(tmpdir(), 'bake-'));
   const scene = join(dir, 'scene.json');
   writeFileSync(scene, SCENE);
-  const bake = (args: string[]) => spawnSync('npx', ['tsx', 'src/cli/bake.ts', ...args], { encoding: 'utf8', cwd: join(import.meta.dirname, '../..') });
+  const bake = (args: string[]) => spawnSync(cli[0], [...cli[1], ...args], { encoding: 'utf8', cwd: root });
 
   it('prints JSON and exits 0; writes --out files', () => {
     const out = join(dir, 'out.json');
     const r = bake([scene, '--frames=-1:1', '--world', `--out=${out}`]);
     expect([r.status, r.stdout, r.stderr]).toEqual([0, '', '']);
     expect(JSON.parse(readFileSync(out, 'utf8')).frames).toEqual([-1, 0, 1]);
-    const text = execFileSync('npx', ['tsx', 'src/cli/bake.ts', scene, '--step', '2'], { encoding: 'utf8', cwd: join(import.meta.dirname, '../..') });
+    const text = execFileSync(cli[0], [...cli[1], scene, '--step', '2'], { encoding: 'utf8', cwd: root });
     expect(JSON.parse(text).frames).toEqual([0, 2, 4]);
   });
 
