@@ -33,6 +33,7 @@ import { SessionStore, type SceneChange } from './ui/session/store';
 import { WorkKeeper } from './ui/storage/keeper';
 import { CameraRig } from './ui/viewport/camerarig';
 import { DrawList, type OverlayProvider } from './ui/viewport/drawlist';
+import { markDrawn } from './ui/viewport/drawnstate';
 import { Framer } from './ui/viewport/framer';
 import { ManipulatorTool } from './ui/viewport/manipulator';
 import { buildMeshes } from './ui/viewport/meshes';
@@ -288,6 +289,6 @@ export class Studio implements ActionHost {
     const frame = this.draw.build(this.width, this.height, this.stamp, this.view.grid, this.rig.matricesFn, manip, this.overlays, sel);
     this.renderer.render(frame);
     this.dirty = false;
-    document.body.dataset.ready = 'true';
+    markDrawn(this.layout.canvas, Math.round(s.engine.frame));
   }
 }
