@@ -1,5 +1,7 @@
-// Layering check: src/math, src/anim and src/scene must run in Node, so they
-// import nothing from src/render or src/ui and touch no DOM or WebGL global.
+// Layering check: src/math, src/anim, src/scene, src/io and src/cli must run
+// in Node, so they import nothing from src/ui and touch no DOM or WebGL
+// global. io may read the pure built-in mesh generator of render (no WebGL
+// there) to write built-in meshes into glTF; nothing else of render.
 import { describe, expect, it } from 'vitest';
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative } from 'node:path';
@@ -18,7 +20,17 @@ const allowedImports: Record<string, string[]> = {
   math: ['math'],
   anim: ['anim', 'math'],
   scene: ['scene', 'anim', 'math'],
-  cli: ['cli', 'scene', 'anim', 'math'],
+  io: ['io', 'scene', 'anim', 'math'],
+  cli: ['cli', 'io', 'scene', 'anim', 'math'],
+};
+/** Single files of another layer a layer may import (pure modules). */
+const allowedFiles: Record<string, string[]> = {
+  io: ['render/primitives.ts', 'render/mesh.ts'],
+};
+/** npm packages per layer (gl-matrix everywhere). */
+const allowedPackages: Record<string, string[]> = {
+  io: ['@gltf-transform/core'],
+  cli: ['@xmldom/xmldom'],
 };
 const domGlobals = /\b(document|window|navigator|localStorage|indexedDB|WebGL2RenderingContext|WebGLRenderingContext|HTMLElement|HTMLCanvasElement|requestAnimationFrame)\b/;
 
@@ -38,11 +50,14 @@ describe('layering', () => {
         for (const match of code.matchAll(/(?:import|export)[^'"]*?from\s*['"]([^'"]+)['"]|import\(\s*['"]([^'"]+)['"]\s*\)/g)) {
           const spec = match[1] ?? match[2];
           if (!spec.startsWith('.')) {
-            expect(['gl-matrix'].includes(spec) || spec.startsWith('node:'), `${name} imports package ${spec}`).toBe(true);
+            const packages = ['gl-matrix', ...(allowedPackages[layer] ?? [])];
+            expect(packages.includes(spec) || spec.startsWith('node:'), `${name} imports package ${spec}`).toBe(true);
             if (spec.startsWith('node:')) expect(layer, `${name} imports ${spec}`).toBe('cli');
             continue;
           }
-          const target = relative(join(root, 'src'), join(file, '..', spec)).split(/[\\/]/)[0];
+          const targetPath = relative(join(root, 'src'), join(file, '..', spec)).split(/[\\/]/).join('/');
+          const target = targetPath.split('/')[0];
+          if ((allowedFiles[layer] ?? []).includes(`${targetPath}.ts`)) continue;
           expect(allowed, `${name} imports ${spec}`).toContain(target);
         }
         expect(code, `${name} touches a DOM or WebGL global`).not.toMatch(domGlobals);
