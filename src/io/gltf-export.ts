@@ -72,6 +72,13 @@ export async function writeGlb(scene: Scene, notes: NoteList): Promise<Uint8Arra
   return new WebIO().writeBinary(doc);
 }
 
+/** The scene as .gltf JSON text plus its resources (the .bin, named `<basename>.bin`). */
+export async function writeGltf(scene: Scene, basename: string, notes: NoteList): Promise<{ json: string; resources: Record<string, Uint8Array> }> {
+  const doc = sceneToDocument(scene, notes);
+  const out = await new WebIO().writeJSON(doc, { basename });
+  return { json: JSON.stringify(out.json, null, 2), resources: out.resources };
+}
+
 function uniqueName(base: string, taken: Set<string>): string {
   let name = base;
   for (let i = 2; taken.has(name); i++) name = `${base}${i}`;

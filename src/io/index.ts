@@ -7,7 +7,7 @@
 // lines and no scene; a success gives a scene that satisfies model.ts.
 // Cost: see gltf-import.ts, xml-import.ts, gltf-export.ts.
 import { type Scene, formatErrors, parseScene } from '../scene';
-import { writeGlb } from './gltf-export';
+import { writeGlb, writeGltf } from './gltf-export';
 import { importGltf } from './gltf-import';
 import type { InputFile } from './gltf-read';
 import { InputError, type Note, NoteList } from './notes';
@@ -67,4 +67,11 @@ export async function exportGlb(scene: Scene): Promise<{ bytes: Uint8Array; note
   const notes = new NoteList();
   const bytes = await writeGlb(scene, notes);
   return { bytes, notes: notes.notes };
+}
+
+/** The scene as .gltf JSON text with its .bin resource (`<basename>.bin`). */
+export async function exportGltf(scene: Scene, basename: string): Promise<{ json: string; resources: Record<string, Uint8Array>; notes: Note[] }> {
+  const notes = new NoteList();
+  const out = await writeGltf(scene, basename, notes);
+  return { ...out, notes: notes.notes };
 }
