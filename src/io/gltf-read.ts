@@ -126,7 +126,7 @@ function attachResources(file: string, json: GltfJson, resources: Record<string,
   (json.buffers ?? []).forEach((buffer, i) => {
     const uri = buffer.uri;
     if (uri === undefined) {
-      if (resources['@glb.bin'] === undefined) throw new InputError(file, `buffers[${i}]`, 'has no uri and the file has no GLB binary chunk');
+      if (resources['@glb.bin'] === undefined && (buffer.byteLength ?? 0) !== 0) throw new InputError(file, `buffers[${i}]`, 'has no uri and the file has no GLB binary chunk');
       return;
     }
     if (typeof uri !== 'string') throw new InputError(file, `buffers[${i}].uri`, 'expected a string');
@@ -166,7 +166,7 @@ function bufferLength(json: GltfJson, i: number, resources: Record<string, Uint8
 function checkBuffers(file: string, json: GltfJson, resources: Record<string, Uint8Array>): void {
   const buffers = json.buffers ?? [];
   buffers.forEach((buffer, i) => {
-    const declared = nonNegativeInt(buffer.byteLength, NaN);
+    const declared = nonNegativeInt(buffer.byteLength, 0);
     if (Number.isNaN(declared)) throw new InputError(file, `buffers[${i}].byteLength`, 'expected a non-negative integer');
     const actual = bufferLength(json, i, resources);
     if (actual < declared) throw new InputError(file, `buffers[${i}]`, `byteLength is ${declared} but the data has only ${actual} bytes`);
