@@ -159,9 +159,13 @@ function xmlFiles(bytes: Uint8Array): string[] {
 
 /** The folder that holds the `data` folder the XML lies in (the framework's working directory), or null. */
 function frameworkRoot(xml: string): string | null {
-  const parts = resolve(xml).split(sep);
-  const i = parts.lastIndexOf('data');
-  return i > 0 ? parts.slice(0, i).join(sep) || sep : null;
+  for (const path of [xml, resolve(xml)]) {
+    const parts = path.split(/[\\/]/);
+    const i = parts.lastIndexOf('data', parts.length - 2);
+    if (i === 0) return '.';
+    if (i > 0) return parts.slice(0, i).join(sep) || sep;
+  }
+  return null;
 }
 
 function describe(e: unknown): string {
