@@ -13,6 +13,8 @@ import { Renderer, createKeyState, setKey } from './render';
 import { runAction } from './ui/actions/actions';
 import type { ActionHost } from './ui/actions/host';
 import { DropZone } from './ui/files/files';
+import { Interchange, isInterchangeFile } from './ui/files/interchange';
+import { NotesView } from './ui/files/notes';
 import { DEFAULT_SCENE, listExamples } from './ui/files/loader';
 import { SceneFiles } from './ui/files/open';
 import { FlyKeys } from './ui/input/fly';
@@ -36,6 +38,7 @@ import { ManipulatorTool } from './ui/viewport/manipulator';
 import { buildMeshes } from './ui/viewport/meshes';
 import { ViewBar } from './ui/viewport/viewbar';
 import { ViewportInput } from './ui/viewport/viewport';
+import { button } from './ui/widgets/dom';
 import { Viz } from './ui/viz/viz';
 
 export type { OverlayProvider, OverlayContext, StudioPane } from './ui/viewport/drawlist';
@@ -56,6 +59,9 @@ export class Studio implements ActionHost {
   readonly tool = new ManipulatorTool();
   readonly clock = new PlayClock();
   readonly files: SceneFiles;
+  /** glTF / XML import and .glb export (src/io, loaded on demand). */
+  readonly interchange: Interchange;
+  private readonly notesView = new NotesView();
   readonly view = { grid: true };
   /** Extra drawing (ghosts, motion paths) contributed to each redrawn frame. */
   readonly overlays: OverlayProvider[] = [];
@@ -84,10 +90,12 @@ export class Studio implements ActionHost {
     const editSelected = <T>(f: (i: number, v: T) => ReturnType<typeof setObjectMode>) => (v: T) => {
       if (store.session && store.selected >= 0) store.commit(f(store.selected, v));
     };
-    this.files = new SceneFiles(store, { error: (l) => this.errors.show(l), status: (m, ms) => this.status.show(m, ms) });
+    const messages = { error: (l: string | readonly string[]) => this.errors.show(l), status: (m: string, ms?: number) => this.status.show(m, ms) };
+    this.files = new SceneFiles(store, messages);
+    this.interchange = new Interchange(store, messages, this.notesView);
     this.toolbar = new Toolbar({
       onAction: act,
-      onFile: (f) => void this.files.openFile(f),
+      onFiles: (f) => void this.openFiles(f),
       onExample: (url) => void this.files.openUrl(url),
       onMode: (m) => store.commit(store.session && setSceneMode(store.session, m)),
       onFps: (fps) => store.commit(store.session && setFps(store.session, fps)),
@@ -101,7 +109,7 @@ export class Studio implements ActionHost {
       onUnkey: () => act('unkey'),
     });
     this.viewBar = new ViewBar(act);
-    const drop = new DropZone(document.body, (f) => void this.files.openFile(f));
+    const drop = new DropZone(document.body, (f) => void this.openFiles(f));
     this.layout = new Layout(root, {
       toolbar: this.toolbar.element, outliner: this.outliner.element, inspector: this.inspector.element,
       viewbar: this.viewBar.element, timeline: this.timeline.element, errors: this.errors.element,
@@ -110,7 +118,11 @@ export class Studio implements ActionHost {
     this.renderer = new Renderer(this.layout.canvas, { onContextRestored: () => this.requestDraw() });
     this.autosaveView = new AutosaveView(() => this.save());
     this.toolbar.fileSlot.append(this.autosaveView.indicator);
-    this.layout.stage.append(this.autosaveView.warning);
+    this.layout.stage.append(this.autosaveView.warning, this.notesView.element);
+    this.toolbar.fileSlot.append(button('glTF', 'Export the animation as glTF binary (.glb)', () => void this.interchange.exportGlb(), { testid: 'export-gltf', attrs: { 'aria-label': 'Export glTF' } }));
+    store.changed.subscribe((c) => {
+      if (c.kind === 'load') this.notesView.hide();
+    });
     attachKeyboard(this.fly, act);
     window.addEventListener('keydown', (e) => {
       if (e.key === 'Escape' && this.help.open) this.help.close();
@@ -198,6 +210,12 @@ export class Studio implements ActionHost {
 
   chooseFile(): void {
     this.toolbar.chooseFile();
+  }
+
+  /** Opens chosen or dropped files: glTF / XML (with their resources) through io, else the first scene .json. */
+  async openFiles(files: readonly File[]): Promise<void> {
+    if (files.some((f) => isInterchangeFile(f.name))) await this.interchange.openFiles(files);
+    else await this.files.openFile(files.find((f) => /\.json$/i.test(f.name)) ?? files[0]);
   }
 
   save(): void {

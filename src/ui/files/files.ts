@@ -9,7 +9,16 @@ import { el } from '../widgets/dom';
 
 /** Starts a download of `text` as `fileName`. */
 export function downloadText(fileName: string, text: string, type = 'application/json'): void {
-  const url = URL.createObjectURL(new Blob([text], { type }));
+  downloadBlob(fileName, new Blob([text], { type }));
+}
+
+/** Starts a download of `bytes` as `fileName`. */
+export function downloadBytes(fileName: string, bytes: Uint8Array, type: string): void {
+  downloadBlob(fileName, new Blob([bytes as Uint8Array<ArrayBuffer>], { type }));
+}
+
+function downloadBlob(fileName: string, blob: Blob): void {
+  const url = URL.createObjectURL(blob);
   const a = el('a', { attrs: { href: url, download: fileName } });
   a.style.display = 'none';
   document.body.appendChild(a);
@@ -23,8 +32,8 @@ export class DropZone {
   readonly element: HTMLElement;
   private depth = 0;
 
-  /** Listens on `target` (usually document.body) and reports the first dropped file. */
-  constructor(target: HTMLElement, onFile: (file: File) => void) {
+  /** Listens on `target` (usually document.body) and reports the dropped files (a scene with its .bin, images or OBJs). */
+  constructor(target: HTMLElement, onFiles: (files: File[]) => void) {
     this.element = el('div', { class: 'drop-highlight', testid: 'drop-highlight', attrs: { 'aria-hidden': 'true' } }, [
       el('div', { class: 'drop-message', text: 'Drop a scene file to open it' }),
     ]);
@@ -48,8 +57,8 @@ export class DropZone {
     target.addEventListener('drop', (e) => {
       e.preventDefault();
       this.reset();
-      const file = e.dataTransfer?.files?.[0];
-      if (file) onFile(file);
+      const files = Array.from(e.dataTransfer?.files ?? []);
+      if (files.length > 0) onFiles(files);
     });
     window.addEventListener('keydown', (e) => {
       if (e.key === 'Escape') this.reset();

@@ -20,7 +20,8 @@ export interface ExampleEntry {
 /** What the toolbar reports. */
 export interface ToolbarCallbacks {
   onAction(action: Action): void;
-  onFile(file: File): void;
+  /** The chosen files (a scene, or a .gltf / .xml with its .bin, images or OBJ files). */
+  onFiles(files: File[]): void;
   onExample(url: string): void;
   onMode(mode: Mode): void;
   onFps(fps: number): void;
@@ -46,7 +47,7 @@ export class Toolbar {
 
   constructor(private readonly callbacks: ToolbarCallbacks) {
     const act = (a: Action) => () => callbacks.onAction(a);
-    this.fileInput = el('input', { testid: 'open-file', class: 'visually-hidden', attrs: { type: 'file', accept: '.json,application/json', tabindex: '-1', 'aria-label': 'Open a scene file' } });
+    this.fileInput = el('input', { testid: 'open-file', class: 'visually-hidden', attrs: { type: 'file', accept: '.json,application/json,.gltf,.glb,.bin,.xml,.obj,image/*', multiple: '', tabindex: '-1', 'aria-label': 'Open a scene file' } });
     this.fileInput.addEventListener('change', () => this.takeFile());
     this.examples = el('select', { testid: 'examples', attrs: { 'aria-label': 'Example scenes', title: 'Open an example scene' } });
     this.examples.addEventListener('change', () => this.takeExample());
@@ -134,8 +135,8 @@ export class Toolbar {
   }
 
   private takeFile(): void {
-    const file = this.fileInput.files?.[0];
-    if (file) this.callbacks.onFile(file);
+    const files = Array.from(this.fileInput.files ?? []);
+    if (files.length > 0) this.callbacks.onFiles(files);
   }
 
   private takeExample(): void {
