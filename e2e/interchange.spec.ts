@@ -51,7 +51,6 @@ test('a dropped .glb opens with its notes; Export glTF downloads a valid <name>.
   const notes = page.getByTestId('import-notes');
   await expect(notes).toBeVisible();
   await expect(notes.getByTestId('import-note')).toHaveText(['Paint: texture: the base colour texture is left out; its base colour factor is used']);
-  await page.screenshot({ path: 'test-results/interchange-notes.png' });
   await page.locator('[data-testid=object-item][data-name="Spinner"]').click();
   await expect.poll(() => page.getByTestId('keyframe-marker').evaluateAll((els) => els.map((e) => Number(e.getAttribute('data-frame'))))).toEqual([0, 24]);
 
