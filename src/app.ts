@@ -12,6 +12,7 @@ import type { Mode } from './anim';
 import { Renderer, createKeyState, setKey } from './render';
 import { runAction } from './ui/actions/actions';
 import type { ActionHost } from './ui/actions/host';
+import { ExportController } from './ui/files/export';
 import { DropZone } from './ui/files/files';
 import { baseName, DEFAULT_SCENE, listExamples } from './ui/files/loader';
 import { SceneFiles } from './ui/files/open';
@@ -31,6 +32,7 @@ import { PlayClock, clampFrame, wrapFrame } from './ui/session/playback';
 import { SessionStore, type SceneChange } from './ui/session/store';
 import { CameraRig } from './ui/viewport/camerarig';
 import { DrawList, type OverlayProvider } from './ui/viewport/drawlist';
+import { ExportView } from './ui/viewport/exportview';
 import { ManipulatorTool } from './ui/viewport/manipulator';
 import { buildMeshes } from './ui/viewport/meshes';
 import { ViewBar } from './ui/viewport/viewbar';
@@ -60,6 +62,8 @@ export class Studio implements ActionHost {
   readonly overlays: OverlayProvider[] = [];
   /** Issue 5's views: ghosts, motion path, compare view, speed plot (src/ui/viz). */
   readonly viz: Viz;
+  /** Issue 12's pictures and video (src/ui/files/export.ts). */
+  readonly exporter: ExportController;
   private readonly renderer: Renderer;
   private readonly draw = new DrawList();
   private readonly fly = new FlyKeys();
@@ -106,6 +110,13 @@ export class Studio implements ActionHost {
       status: this.status.element, help: this.help.element, drop: drop.element,
     });
     this.renderer = new Renderer(this.layout.canvas, { onContextRestored: () => this.requestDraw() });
+    this.exporter = new ExportController({
+      store, frames: new ExportView(this.renderer, this.rig.matricesFn),
+      viewportSize: () => ({ width: this.layout.canvas.width, height: this.layout.canvas.height }),
+      error: (l) => this.errors.show(l), status: (m) => this.status.show(m, 6000),
+    });
+    this.toolbar.viewSlot.after(this.exporter.panel.controls);
+    this.layout.stage.append(this.exporter.panel.progress);
     this.autosaver = new Autosaver(storage, () => this.snapshot(), (m) => this.status.show(m));
     attachKeyboard(this.fly, act);
     window.addEventListener('keydown', (e) => {

@@ -170,14 +170,17 @@ function drawManipulator(gl: WebGL2RenderingContext, gpu: Gpu, s: PaneScratch, p
   drawBatch(gl, gpu.handles, s.handles, gpu.handleStream, s);
 }
 
-/** Draws one pane into the canvas framebuffer. */
-export function paintPane(gl: WebGL2RenderingContext, gpu: Gpu, s: PaneScratch, pane: Pane, rect: DeviceRect, pixelRatio: number, canvas: HTMLCanvasElement): void {
+/**
+ * Draws one pane into the bound framebuffer. The selection outline composites
+ * into the canvas framebuffer, so `outline` must be false when drawing offscreen.
+ */
+export function paintPane(gl: WebGL2RenderingContext, gpu: Gpu, s: PaneScratch, pane: Pane, rect: DeviceRect, pixelRatio: number, canvas: HTMLCanvasElement, outline = true): void {
   clearPane(gl, rect, pane);
   prepareCamera(s, pane, rect.height);
   drawItems(gl, gpu, s, pane);
   drawTranslucent(gl, gpu, s, pane, pixelRatio);
   gl.depthMask(true);
-  drawOutline(gl, gpu, s, pane, rect, pixelRatio, canvas);
+  if (outline) drawOutline(gl, gpu, s, pane, rect, pixelRatio, canvas);
   drawManipulator(gl, gpu, s, pane);
   gl.disable(gl.BLEND);
   gl.depthMask(true);

@@ -13,6 +13,7 @@ import { createGpu, deleteGpu, replaceMeshes, type Gpu } from './gpu';
 import { handleMeshes } from './manipulator';
 import { builtinMeshes } from './primitives';
 import { paintPane, PaneScratch, pickPane, type DeviceRect } from './painter';
+import { OffscreenTarget } from './offscreen';
 
 /** What the last `render` did. */
 export interface RenderStats {
@@ -57,9 +58,11 @@ export class Renderer {
   private readonly scratch = new PaneScratch();
   private readonly rect: DeviceRect = { x: 0, y: 0, width: 0, height: 0, scissorX: 0, scissorY: 0, scissorWidth: 0, scissorHeight: 0 };
   private dirty = true;
+  private readonly offscreen = new OffscreenTarget();
   private readonly lost = (e: Event) => {
     e.preventDefault();
     this.gpu = null;
+    this.offscreen.forget();
   };
   private readonly restored = () => {
     this.gpu = createGpu(this.gl, this.meshes, this.handles);
@@ -146,6 +149,36 @@ export class Renderer {
   }
 
   /**
+   * Draws `frame` into an offscreen `width` x `height` target (not the canvas)
+   * and returns its pixels in `out` (RGBA bytes, top row first; allocated when
+   * absent). Pane viewports are in the target's pixels (pixel ratio 1); the
+   * selection outline is never drawn offscreen (the manipulator, grid and
+   * overlays are drawn if the panes carry them, so export panes leave them out).
+   * The canvas keeps its picture. Throws while the context is lost.
+   */
+  renderOffscreen(frame: FrameDesc, width: number, height: number, out?: Uint8Array): Uint8Array {
+    const gpu = this.gpu;
+    if (!gpu) throw new Error('WebGL context lost: nothing can be drawn until it is restored');
+    const pixels = out ?? new Uint8Array(width * height * 4);
+    const gl = this.gl, r = this.rect, s = this.scratch;
+    this.offscreen.bind(gl, width, height);
+    gl.disable(gl.SCISSOR_TEST);
+    const bg = frame.panes.length > 0 ? frame.panes[0].background : null;
+    gl.clearColor(bg ? bg[0] : 0, bg ? bg[1] : 0, bg ? bg[2] : 0, 1);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    s.drawCalls = s.triangles = s.instances = s.skipped = s.culled = 0;
+    for (const pane of frame.panes) {
+      const v = pane.viewport;
+      r.x = r.scissorX = Math.round(v.x);
+      r.width = r.scissorWidth = Math.round(v.width);
+      r.height = r.scissorHeight = Math.round(v.height);
+      r.y = r.scissorY = height - Math.round(v.y) - r.height;
+      if (r.width > 0 && r.height > 0) paintPane(gl, gpu, s, pane, r, 1, this.canvas, false);
+    }
+    return this.offscreen.read(gl, pixels);
+  }
+
+  /**
    * The index of the pane under (x, y) CSS pixels relative to the canvas (the
    * last one listed wins where panes overlap), or -1.
    */
@@ -176,6 +209,7 @@ export class Renderer {
     this.canvas.removeEventListener('webglcontextlost', this.lost);
     this.canvas.removeEventListener('webglcontextrestored', this.restored);
     if (this.gpu) deleteGpu(this.gl, this.gpu);
+    this.offscreen.dispose(this.gl);
     this.gpu = null;
   }
 

@@ -9,7 +9,12 @@ import { el } from '../widgets/dom';
 
 /** Starts a download of `text` as `fileName`. */
 export function downloadText(fileName: string, text: string, type = 'application/json'): void {
-  const url = URL.createObjectURL(new Blob([text], { type }));
+  downloadBlob(fileName, new Blob([text], { type }));
+}
+
+/** Starts a download of `blob` as `fileName`. */
+export function downloadBlob(fileName: string, blob: Blob): void {
+  const url = URL.createObjectURL(blob);
   const a = el('a', { attrs: { href: url, download: fileName } });
   a.style.display = 'none';
   document.body.appendChild(a);
