@@ -161,9 +161,7 @@ test('WebM at 1280x720: 48 frames, 2.0 s, frame 24 is the PNG of frame 24, same 
   await page.getByTestId('export-size').selectOption('1280x720');
   await expect(page.getByTestId('export-format')).toHaveValue('webm');
 
-  let t0 = Date.now();
   const first = await exportFile(page, 'export-video');
-  console.log('export ms', Date.now() - t0);
   expect(first.name).toBe('Clip.webm');
   await expect(page.getByTestId('status')).toContainText('Exported Clip.webm: 48 frames');
   const encoded = await page.evaluate(() => (window as unknown as { encoded: number[] }).encoded);
@@ -185,9 +183,7 @@ test('WebM at 1280x720: 48 frames, 2.0 s, frame 24 is the PNG of frame 24, same 
   expect(source.length).toBe(1280 * 720 * 4);
   expect(rgbHash(new Uint8Array(source))).toBe(rgbHash(picture.data));
 
-  t0 = Date.now();
   const facts = await readVideo(page, first.bytes, png.bytes);
-  console.log('read ms', Date.now() - t0);
   expect(facts.codec).toBe('vp9');
   expect([facts.width, facts.height]).toEqual([1280, 720]);
   expect(facts.frames).toBe(48);
@@ -209,4 +205,108 @@ test('WebM at 1280x720: 48 frames, 2.0 s, frame 24 is the PNG of frame 24, same 
 
   const second = await exportFile(page, 'export-video');
   expect(second.bytes.equals(first.bytes)).toBe(true);
+});
+
+// Chromium's H.264 encoder (OpenH264) does not give the same bytes twice for
+// the same frames (measured: sizes differ by a few bytes), so MP4 is checked
+// for frames, timing and pixels, and byte identity is WebM's promise.
+test('MP4 (H.264) at the viewport size, rounded down to even numbers: 48 frames, 2.0 s', async ({ page }) => {
+  await openScene(page, clipScene());
+  // an odd canvas size shows the rounding: the stage is sized by the window
+  await page.setViewportSize({ width: 1201, height: 777 });
+  const canvas = await page.evaluate(() => {
+    const c = document.getElementById('viewport') as HTMLCanvasElement;
+    return new Promise<[number, number]>((done) => requestAnimationFrame(() => requestAnimationFrame(() => done([c.width, c.height]))));
+  });
+  const expected = [canvas[0] - (canvas[0] % 2), canvas[1] - (canvas[1] % 2)];
+  await expect(page.getByTestId('export-format').locator('option[value=mp4]')).toBeAttached();
+  await page.getByTestId('export-format').selectOption('mp4');
+  const first = await exportFile(page, 'export-video');
+  expect(first.name).toBe('Clip.mp4');
+  await goToFrame(page, 24);
+  const png = await exportFile(page, 'export-png');
+  expect([decodePng(png.bytes).width, decodePng(png.bytes).height]).toEqual(expected);
+  const facts = await readVideo(page, first.bytes, png.bytes);
+  expect(facts.codec).toBe('avc');
+  expect([facts.width, facts.height]).toEqual(expected);
+  expect(facts.frames).toBe(48);
+  expect(facts.duration).toBeCloseTo(2.0, 3);
+  facts.timestamps.forEach((t, i) => expect(t).toBeCloseTo(i / 24, 3));
+  // the same tolerances as WebM (see above): H.264 at the same bitrate
+  expect(facts.diff.f24.mean).toBeLessThan(2);
+  expect(facts.diff.f24.changed).toBeLessThan(0.001);
+  expect(facts.diff.f0.changed).toBeGreaterThan(0.01);
+  expect(facts.diff.f47.changed).toBeGreaterThan(0.01);
+});
+
+test('the frames zip holds 48 PNGs named by frame; frame 24 is the PNG export of frame 24', async ({ page }) => {
+  await openScene(page, clipScene());
+  await expect(page.getByTestId('export-size')).toHaveValue('viewport');
+  const zip = await exportFile(page, 'export-frames');
+  expect(zip.name).toBe('Clip-frames.zip');
+  const files = unzipSync(new Uint8Array(zip.bytes));
+  const names = Object.keys(files).sort();
+  expect(names).toEqual(Array.from({ length: 48 }, (_, i) => `Clip-${String(i).padStart(2, '0')}.png`));
+  await goToFrame(page, 24);
+  const png = await exportFile(page, 'export-png');
+  expect(png.name).toBe('Clip-24.png');
+  const entry = decodePng(Buffer.from(files['Clip-24.png']));
+  const single = decodePng(png.bytes);
+  expect([entry.width, entry.height]).toEqual([single.width, single.height]);
+  expect(rgbHash(entry.data)).toBe(rgbHash(single.data));
+  expect(rgbHash(decodePng(Buffer.from(files['Clip-23.png'])).data)).not.toBe(rgbHash(single.data));
+  expect(rgbHash(decodePng(Buffer.from(files['Clip-25.png'])).data)).not.toBe(rgbHash(single.data));
+});
+
+test('Cancel stops an export: no download, the studio as it was, usable meanwhile', async ({ page }) => {
+  // a long timeline at 1920x1080, so the export is still running when Cancel lands
+  await openScene(page, clipScene(2999));
+  await goToFrame(page, 3);
+  const downloads: string[] = [];
+  page.on('download', (d) => downloads.push(d.suggestedFilename()));
+  const before = await canvasShot(page);
+  await page.getByTestId('export-size').selectOption('1920x1080');
+  await page.getByTestId('export-video').click();
+  const progress = page.getByTestId('export-progress');
+  await expect(progress).toBeVisible();
+  await expect(progress).toHaveAttribute('role', 'progressbar');
+  await expect(page.locator('.export-count')).toHaveText(/^[1-9]\d* \/ 3000 frames$/);
+  await expect(page.getByTestId('export-video')).toBeDisabled();
+  // the studio answers keys while the export runs
+  await page.keyboard.press(']');
+  await expect(page.getByTestId('current-frame')).toHaveText('4');
+  await page.keyboard.press('[');
+  await expect(page.getByTestId('current-frame')).toHaveText('3');
+  await page.getByTestId('export-cancel').click();
+  await expect(progress).toBeHidden();
+  await expect(page.getByTestId('status')).toHaveText('Export cancelled; nothing was saved.');
+  await expect(page.getByTestId('export-video')).toBeEnabled();
+  await expect(page.getByTestId('error')).toBeHidden();
+  expect(await currentFrame(page)).toBe(3);
+  expect((await canvasShot(page)).equals(before)).toBe(true);
+  // the next export works and is the only download
+  await page.getByTestId('export-size').selectOption('viewport');
+  const png = await exportFile(page, 'export-png');
+  expect(png.name).toBe('Clip-3.png');
+  expect(downloads).toEqual(['Clip-3.png']);
+});
+
+test('a browser that cannot encode gets a clear message, no MP4 offer and no download', async ({ page }) => {
+  await page.addInitScript(() => {
+    VideoEncoder.isConfigSupported = async (config: VideoEncoderConfig) => ({ supported: false, config });
+  });
+  await openScene(page, clipScene());
+  const downloads: string[] = [];
+  page.on('download', (d) => downloads.push(d.suggestedFilename()));
+  await page.getByTestId('export-size').selectOption('1280x720');
+  await expect(page.getByTestId('export-format').locator('option')).toHaveCount(1);
+  await page.getByTestId('export-video').click();
+  await expect(page.getByTestId('error')).toContainText('Clip.webm: this browser cannot encode WebM (VP9 or VP8) video at 1280×720, 24 fps');
+  await expect(page.getByTestId('error')).toContainText('the PNG frames');
+  await expect(page.getByTestId('export-progress')).toBeHidden();
+  await expect(page.getByTestId('export-video')).toBeEnabled();
+  // pictures need no video encoder
+  const png = await exportFile(page, 'export-png');
+  expect(png.name).toBe('Clip-0.png');
+  expect(downloads).toEqual(['Clip-0.png']);
 });
