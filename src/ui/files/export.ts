@@ -8,44 +8,10 @@
 // while a job runs; MP4 is offered only where H.264 can be encoded.
 // Cost: nothing until a button is pressed, except one isConfigSupported
 // probe after start (the MP4 offer; its small module loads on demand too).
-import type { Scene } from '../../scene';
-import type { SessionStore } from '../session/store';
 import { ExportPanel } from './exportpanel';
+import type { ExportHost, Job, JobContext, JobKind } from './exportjob';
 
-/** Draws frames of a fixed copy of a scene offscreen (ui/viewport/exportview.ts's ExportView). */
-export interface ExportFrames {
-  /** Copies the scene and fixes the current view's camera at width / height. */
-  begin(scene: Scene, width: number, height: number): void;
-  /** RGBA pixels of `frame`, top row first, written into `out` when given. */
-  render(frame: number, out?: Uint8Array): Uint8Array;
-  end(): void;
-}
-
-/** What the controller needs from the studio. */
-export interface ExportHost {
-  readonly store: SessionStore;
-  readonly frames: ExportFrames;
-  /** The viewport's drawing-buffer size in device pixels. */
-  viewportSize(): { width: number; height: number };
-  error(lines: string[]): void;
-  status(message: string): void;
-}
-
-/** A running job's cancel flag and the message to show when it stops. */
-export interface Job {
-  cancelled: boolean;
-  reason: string;
-}
-
-/** What a job may use. */
-export interface JobContext {
-  readonly host: ExportHost;
-  readonly panel: ExportPanel;
-  readonly job: Job;
-}
-
-/** The kinds of job, one per button. */
-export type JobKind = 'video' | 'png' | 'frames';
+export type { ExportFrames, ExportHost } from './exportjob';
 
 /** The export controls and the jobs behind them. */
 export class ExportController {

@@ -13,7 +13,7 @@
 import type { Scene } from '../../scene';
 import { formatLabel } from './codecs';
 import { findEncoderConfig, hasVideoEncoder } from './encoderconfig';
-import type { JobContext, JobKind } from './export';
+import type { JobContext, JobKind } from './exportjob';
 import { exportRange, exportSize, frameCount, framesZipName, pngFileName, videoFileName, zipEntryName } from './exportplan';
 import { downloadBlob } from './files';
 import { nextTask } from './yield';
