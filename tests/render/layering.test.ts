@@ -8,7 +8,7 @@ const root = join(import.meta.dirname, '..', '..');
 const dir = join(root, 'src', 'render');
 const files = readdirSync(dir).filter((f) => f.endsWith('.ts'));
 /** Files that call WebGL or the DOM (through the `gl` they are given, or the canvas). */
-const glFiles = new Set(['buffer.ts', 'geometry.ts', 'gpu.ts', 'outline.ts', 'overlay.ts', 'painter.ts', 'picking.ts', 'program.ts', 'renderer.ts', 'shading.ts']);
+const glFiles = new Set(['buffer.ts', 'geometry.ts', 'gpu.ts', 'offscreen.ts', 'outline.ts', 'overlay.ts', 'painter.ts', 'picking.ts', 'program.ts', 'renderer.ts', 'shading.ts']);
 
 describe('render layering', () => {
   for (const file of files) {
