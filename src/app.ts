@@ -12,6 +12,7 @@ import type { Mode } from './anim';
 import { Renderer, createKeyState, setKey } from './render';
 import { runAction } from './ui/actions/actions';
 import type { ActionHost, ViewControl } from './ui/actions/host';
+import { ExportController } from './ui/files/export';
 import { DropZone } from './ui/files/files';
 import { Interchange, isInterchangeFile } from './ui/files/interchange';
 import { NotesView } from './ui/files/notes';
@@ -36,6 +37,7 @@ import { WorkKeeper } from './ui/storage/keeper';
 import { CameraRig } from './ui/viewport/camerarig';
 import { DrawList, type OverlayProvider } from './ui/viewport/drawlist';
 import { markDrawn } from './ui/viewport/drawnstate';
+import { ExportView } from './ui/viewport/exportview';
 import { Framer } from './ui/viewport/framer';
 import { ManipulatorTool } from './ui/viewport/manipulator';
 import { buildMeshes } from './ui/viewport/meshes';
@@ -70,6 +72,8 @@ export class Studio implements ActionHost {
   readonly overlays: OverlayProvider[] = [];
   /** Issue 5's views: ghosts, motion path, compare view, speed plot (src/ui/viz). */
   readonly viz: Viz;
+  /** Issue 12's pictures and video (src/ui/files/export.ts). */
+  readonly exporter: ExportController;
   private readonly renderer: Renderer;
   private readonly draw = new DrawList();
   private readonly fly = new FlyKeys();
@@ -128,6 +132,13 @@ export class Studio implements ActionHost {
     store.changed.subscribe((c) => {
       if (c.kind === 'load') this.notesView.hide();
     });
+    this.exporter = new ExportController({
+      store, frames: new ExportView(this.renderer, this.rig.matricesFn),
+      viewportSize: () => ({ width: this.layout.canvas.width, height: this.layout.canvas.height }),
+      error: (l) => this.errors.show(l), status: (m) => this.status.show(m, 6000),
+    });
+    this.toolbar.viewSlot.after(this.exporter.panel.controls);
+    this.layout.stage.append(this.exporter.panel.progress);
     attachKeyboard(this.fly, act);
     window.addEventListener('keydown', (e) => {
       if (e.key === 'Escape' && this.help.open) this.help.close();

@@ -17,7 +17,8 @@ export function downloadBytes(fileName: string, bytes: Uint8Array, type: string)
   downloadBlob(fileName, new Blob([bytes as Uint8Array<ArrayBuffer>], { type }));
 }
 
-function downloadBlob(fileName: string, blob: Blob): void {
+/** Starts a download of `blob` as `fileName`. */
+export function downloadBlob(fileName: string, blob: Blob): void {
   const url = URL.createObjectURL(blob);
   const a = el('a', { attrs: { href: url, download: fileName } });
   a.style.display = 'none';
