@@ -5,9 +5,10 @@
 // is autosaved; a restore that fails leaves the store empty for the caller to
 // fill (the stored records are not touched until the next successful load);
 // an autosave from the localStorage era is taken over once, then removed.
-// Cost: at start one read of this tab's records; then the Autosaver's.
+// Cost: at start one read of this tab's records (the restore code loads only
+// when there is something to restore); then the Autosaver's.
 import { Autosaver, type AutosaveStatus, type AutosaveStore } from '../session/autosave';
-import { restoreSession, type RestoredSession } from '../session/restore';
+import type { RestoredSession } from '../session/restore';
 import type { SessionStore } from '../session/store';
 import { IdbAutosaveStore } from './idb';
 import { browserTabEnvironment, claimTab, type TabClaim } from './tabs';
@@ -69,6 +70,7 @@ export class WorkKeeper {
         return { kind: 'failed', message: `Could not read the autosave: ${err instanceof Error ? err.message : String(err)}` };
       }
       if (records) {
+        const { restoreSession } = await import('../session/restore'); // only a reload needs it
         const r = restoreSession(records);
         if (!r.ok) return { kind: 'failed', message: `Could not restore the autosave: ${r.message}` };
         this.install(r.session, records.get('base') as string, from === this.claim.id);
