@@ -1,6 +1,6 @@
 // The course framework's scene XML -> Inbetween scene (design.md 3.7; the
-// format as the framework's Java code reads it is described in
-// ../shared/samples/course-framework/FORMAT.md, outside the repo).
+// format as the framework's Java code reads it is described in the course
+// samples' FORMAT.md, which lives outside the repo).
 // Objects land at the framework's own matrices: <matrix> replaces the local
 // transform, <translation>/<rotation>/<scale> apply after it in document
 // order (rotation in degrees, X then Y then Z); the parent is named (World or

@@ -1,5 +1,5 @@
 // Fixtures for the io tests, built in the test with glTF-Transform's Document
-// API (never read from ../shared): a unit triangle mesh, nodes with channels,
+// API (never read from the course samples): a unit triangle mesh, nodes with channels,
 // and helpers to write them as .glb or .gltf + .bin, to patch the JSON of a
 // written file, to import, to validate with the Khronos validator and to
 // compare world matrices.
