@@ -7,12 +7,12 @@
 // temporary folders and measured with node:zlib at level 9; the frame-time
 // scene is generated here (nothing is read from public/). Never a pass/fail test.
 // Cost: two vite builds, one preview server, one Chromium for ~6 s.
-import { mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { execSync } from 'node:child_process';
-import { gzipSync } from 'node:zlib';
 import { build, preview } from 'vite';
+import { buildStudio, cssGzip, kib, pageJs } from './firstload';
 import { chromium } from '@playwright/test';
 import type { BenchReport } from './report';
 
@@ -21,39 +21,6 @@ const OBJECTS = 1000;
 const PORT = 4191;
 /** rAF intervals measured while playing. */
 const FRAMES = 240;
-
-interface Size {
-  files: number;
-  raw: number;
-  gzip: number;
-}
-
-/** Sums the JS files an HTML page loads (module scripts and modulepreloads), raw and gzipped. */
-function pageJs(outDir: string, html: string): Size {
-  const text = readFileSync(join(outDir, html), 'utf8');
-  const refs = [...text.matchAll(/(?:src|href)="\.?\/?([^"]+\.js)"/g)].map((m) => m[1]);
-  const seen = new Set<string>();
-  const queue = [...refs];
-  while (queue.length > 0) {
-    const file = queue.pop()!;
-    if (seen.has(file)) continue;
-    seen.add(file);
-    const code = readFileSync(join(outDir, file), 'utf8');
-    for (const m of code.matchAll(/(?:import|from)\s*["']\.\/([^"']+\.js)["']/g)) queue.push(join(file, '..', m[1]));
-  }
-  let raw = 0, gzip = 0;
-  for (const file of seen) {
-    const bytes = readFileSync(join(outDir, file));
-    raw += bytes.length;
-    gzip += gzipSync(bytes, { level: 9 }).length;
-  }
-  return { files: seen.size, raw, gzip };
-}
-
-async function buildStudio(outDir: string): Promise<Size> {
-  await build({ root, configFile: join(root, 'vite.config.ts'), logLevel: 'silent', build: { outDir, emptyOutDir: true } });
-  return pageJs(outDir, 'index.html');
-}
 
 const THREE_PAGE = `
 import { WebGLRenderer, Scene, PerspectiveCamera, Mesh, BoxGeometry, MeshPhongMaterial, DirectionalLight,
@@ -75,7 +42,7 @@ const clock = new Clock();
 renderer.setAnimationLoop(() => { mixer.update(clock.getDelta()); renderer.render(scene, camera); });
 `;
 
-async function buildThree(dir: string): Promise<Size> {
+async function buildThree(dir: string): Promise<{ files: number; raw: number; gzip: number }> {
   mkdirSync(dir, { recursive: true });
   writeFileSync(join(dir, 'index.html'), '<!doctype html><canvas id="viewport"></canvas><script type="module" src="./main.js"></script>');
   writeFileSync(join(dir, 'main.js'), THREE_PAGE);
@@ -173,9 +140,8 @@ export async function run(): Promise<BenchReport[]> {
     const studio = await buildStudio(join(tmp, 'studio'));
     const three = await buildThree(join(tmp, 'three'));
     const frames = await frameTime(join(tmp, 'studio'));
-    const kb = (b: number) => Math.round(b / 102.4) / 10;
-    const cssFiles = readdirSync(join(tmp, 'studio', 'assets')).filter((f) => f.endsWith('.css'));
-    const cssGz = cssFiles.reduce((sum, f) => sum + gzipSync(readFileSync(join(tmp, 'studio', 'assets', f)), { level: 9 }).length, 0);
+    const kb = kib;
+    const cssGz = cssGzip(join(tmp, 'studio'));
     return [
       {
         title: 'Studio page size (production build, gzip -9)',
