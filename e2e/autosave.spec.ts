@@ -23,6 +23,17 @@ function bigScene(objects: number, keys: number): string {
   return JSON.stringify({ ...testScene({ name: `Big ${objects}x${keys}` }), timeline: { fps: 24, start: 0, end: 2 * keys, interpolation: 'polar-slerp' }, objects: objs });
 }
 
+/** Makes every IndexedDB put throw QuotaExceededError while `window.failAutosave` is true. */
+async function makeStoreFailable(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const put = IDBObjectStore.prototype.put;
+    IDBObjectStore.prototype.put = function (this: IDBObjectStore, ...args: Parameters<IDBObjectStore['put']>) {
+      if ((window as unknown as { failAutosave?: boolean }).failAutosave) throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
+      return put.apply(this, args);
+    };
+  });
+}
+
 async function openBig(page: Page, text: string, path: string): Promise<void> {
   mkdirSync(dirname(path), { recursive: true });
   writeFileSync(path, text);
@@ -123,13 +134,7 @@ test('each tab keeps its own session; a new tab opens the example while both are
 });
 
 test('a failing store shows a warning that stays until a write succeeds', async ({ page }) => {
-  await page.addInitScript(() => {
-    const put = IDBObjectStore.prototype.put;
-    IDBObjectStore.prototype.put = function (this: IDBObjectStore, ...args: Parameters<IDBObjectStore['put']>) {
-      if ((window as unknown as { failAutosave?: boolean }).failAutosave) throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
-      return put.apply(this, args);
-    };
-  });
+  await makeStoreFailable(page);
   await openScene(page, testScene({ name: 'Fragile' }), 'fragile.json');
   await autosaved(page);
   const warning = page.getByTestId('autosave-warning');
@@ -160,13 +165,7 @@ test('a failing store shows a warning that stays until a write succeeds', async 
 });
 
 test('a file save also clears the warning; a later failure raises it again', async ({ page }) => {
-  await page.addInitScript(() => {
-    const put = IDBObjectStore.prototype.put;
-    IDBObjectStore.prototype.put = function (this: IDBObjectStore, ...args: Parameters<IDBObjectStore['put']>) {
-      if ((window as unknown as { failAutosave?: boolean }).failAutosave) throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
-      return put.apply(this, args);
-    };
-  });
+  await makeStoreFailable(page);
   await openScene(page, testScene({ name: 'Fragile' }), 'fragile.json');
   await autosaved(page);
   await page.evaluate(() => { (window as unknown as { failAutosave: boolean }).failAutosave = true; });

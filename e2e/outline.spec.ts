@@ -24,7 +24,6 @@ const SCENE = {
 
 async function open(page: Page): Promise<void> {
   await page.route('**/outline-test.json', (route) => route.fulfill({ contentType: 'application/json', body: JSON.stringify(SCENE) }));
-  await page.addInitScript(() => window.localStorage.clear());
   await page.goto('/?scene=outline-test.json');
   await expect(page.locator('body[data-ready=true]')).toBeAttached();
 }

@@ -29,7 +29,6 @@ const SCENE = {
 async function open(page: Page): Promise<void> {
   await page.setViewportSize({ width: 1280, height: 800 });
   await page.route('**/viz-test.json', (route) => route.fulfill({ contentType: 'application/json', body: JSON.stringify(SCENE) }));
-  await page.addInitScript(() => window.localStorage.clear());
   await page.goto('/?scene=viz-test.json');
   await expect(page.locator('body[data-ready=true]')).toBeAttached();
   await page.locator('[data-testid=object-item][data-name="Box"]').click();
