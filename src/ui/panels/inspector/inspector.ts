@@ -179,9 +179,10 @@ export class Inspector {
     if (input.tagName !== 'INPUT') return;
     if (e.key === 'Enter') input.select(); // the browser commits (fires change) on Enter
     else if (e.key === 'Escape') {
+      // drop the typing: the next frame refills every field from the engine's
+      // current matrix (the cached one may be older than an edit just made)
       input.blur();
       this.hasMatrix = false;
-      this.setMatrix(Float64Array.from(this.shown));
     }
   }
 
