@@ -12,8 +12,10 @@
 // Cost: per flush O(records touched since the last one); a load writes the
 // base text once (one string copy).
 import type { Mode } from '../../anim';
+import type { Ease } from '../../anim/ease';
 import { serializeScene } from '../../scene';
 import type { Edit, Session } from './edits';
+import { type PlaybackFields, readPlayback } from './playfields';
 import type { SessionStore } from './store';
 
 /** The record store behind the autosave (an IndexedDB adapter in the page, a fake in tests). */
@@ -56,12 +58,16 @@ export interface ObjectRecord {
   /** 16 numbers per key, column-major. */
   readonly matrices: Float64Array;
   readonly interpolation: Mode | null;
+  /** Each key's ease, present only when some key is not linear. */
+  readonly eases?: readonly Ease[];
 }
 
 /** The scene-wide fields an edit can change. */
 export interface SceneRecord {
   readonly fps: number;
   readonly interpolation: Mode;
+  /** Range, play range, loop and speed (absent in records of older builds). */
+  readonly playback?: PlaybackFields;
 }
 
 /** The view state and the history's order. */
@@ -188,7 +194,7 @@ export class Autosaver {
   private touch(edit: Edit): void {
     for (const c of edit.changes) {
       if (c.kind === 'keys' || c.kind === 'object-mode') this.dirtyObjects.add(c.object);
-      else if (c.kind === 'scene-mode' || c.kind === 'fps') this.sceneDirty = true;
+      else if (c.kind === 'scene-mode' || c.kind === 'fps' || c.kind === 'playback') this.sceneDirty = true;
     }
   }
 
@@ -223,7 +229,7 @@ export class Autosaver {
     const puts = new Map<string, unknown>();
     if (taken.reset) puts.set('base', taken.base ?? '');
     for (const i of taken.objects) puts.set(`object/${i}`, objectRecord(s, i));
-    if (taken.scene || taken.reset) puts.set('scene', { fps: s.scene.timeline.fps, interpolation: s.scene.timeline.interpolation } satisfies SceneRecord);
+    if (taken.scene || taken.reset) puts.set('scene', { fps: s.scene.timeline.fps, interpolation: s.scene.timeline.interpolation, playback: readPlayback(s.scene) } satisfies SceneRecord);
     const { done, undone } = this.source.history.entries();
     const ids = new Set<number>();
     const idOf = (e: Edit) => {
@@ -266,10 +272,11 @@ export class Autosaver {
 /** Object i's keys and mode as a record. */
 export function objectRecord(s: Session, i: number): ObjectRecord {
   const t = s.engine.timelineOf(i);
-  const frames = t.frames();
-  const matrices = new Float64Array(16 * frames.length);
-  frames.forEach((f, k) => matrices.set(t.matrixAt(f)!, 16 * k));
-  return { frames: Float64Array.from(frames), matrices, interpolation: s.scene.objects[i].interpolation };
+  const keys = t.keys();
+  const matrices = new Float64Array(16 * keys.length);
+  keys.forEach((key, k) => matrices.set(key.matrix, 16 * k));
+  const record = { frames: Float64Array.from(keys, (k) => k.frame), matrices, interpolation: s.scene.objects[i].interpolation };
+  return t.eased ? { ...record, eases: keys.map((k) => k.ease) } : record;
 }
 
 function poses(s: Session): { object: number; matrix: Float64Array }[] {

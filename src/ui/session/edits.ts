@@ -12,7 +12,9 @@
 // Cost: O(slots) per key change (each Timeline.set/remove is O(keys of that
 // timeline)); a pose change copies 16 numbers.
 import type { Engine, Mode } from '../../anim';
+import type { Ease } from '../../anim/ease';
 import type { Scene } from '../../scene';
+import { type PlaybackFields, samePlayback, writePlayback } from './playfields';
 
 /** The scene and the engine built over it. */
 export interface Session {
@@ -20,9 +22,10 @@ export interface Session {
   readonly engine: Engine;
 }
 
-/** A key's content. */
+/** A key's content (no ease: linear). */
 export interface KeyValue {
   readonly matrix: readonly number[];
+  readonly ease?: Ease;
 }
 
 /** One (object, frame) key slot before and after an edit; null: no key there. */
@@ -38,7 +41,8 @@ export type Change =
   | { readonly kind: 'pose'; readonly object: number; readonly before: readonly number[] | null; readonly after: readonly number[] | null }
   | { readonly kind: 'object-mode'; readonly object: number; readonly before: Mode | null; readonly after: Mode | null }
   | { readonly kind: 'scene-mode'; readonly before: Mode; readonly after: Mode }
-  | { readonly kind: 'fps'; readonly before: number; readonly after: number };
+  | { readonly kind: 'fps'; readonly before: number; readonly after: number }
+  | { readonly kind: 'playback'; readonly before: PlaybackFields; readonly after: PlaybackFields };
 
 /** A reversible edit: what the undo history and the autosave keep. */
 export interface Edit {
@@ -81,7 +85,7 @@ export function touched(edit: Edit): { objects: Set<number>; scene: boolean } {
   let scene = false;
   for (const c of edit.changes) {
     if (c.kind === 'keys' || c.kind === 'object-mode') objects.add(c.object);
-    else if (c.kind === 'scene-mode' || c.kind === 'fps') scene = true;
+    else if (c.kind === 'scene-mode' || c.kind === 'fps' || c.kind === 'playback') scene = true;
   }
   return { objects, scene };
 }
@@ -92,7 +96,9 @@ export function keyPose(s: Session, i: number): Edit {
   const frame = Math.round(engine.frame);
   const pose = Array.from(engine.local(i));
   const posed = engine.isPosed(i);
-  const changes: Change[] = [{ kind: 'keys', object: i, slots: [{ frame, before: keyAt(engine, i, frame), after: { matrix: pose } }] }];
+  const before = keyAt(engine, i, frame);
+  const after: KeyValue = before?.ease ? { matrix: pose, ease: before.ease } : { matrix: pose }; // re-keying keeps the key's ease
+  const changes: Change[] = [{ kind: 'keys', object: i, slots: [{ frame, before, after }] }];
   if (posed) changes.push({ kind: 'pose', object: i, before: pose, after: null });
   return perform(s, { label: `key ${engine.nameOf(i)} at ${frame}`, frame, changes });
 }
@@ -155,10 +161,24 @@ export function setFps(s: Session, fps: number): Edit | null {
   return perform(s, { label: `${fps} fps`, frame: null, changes: [{ kind: 'fps', before, after: fps }] });
 }
 
+/** Sets the playback fields (range, play range, loop, speed); null when nothing changes. */
+export function setPlayback(s: Session, before: PlaybackFields, after: PlaybackFields, label: string): Edit | null {
+  if (samePlayback(before, after)) return null;
+  return perform(s, { label, frame: null, changes: [{ kind: 'playback', before, after }] });
+}
+
+/** Applies an edit built from changes already shown live (a dope-sheet drag) and returns it. */
+export function keyEdit(s: Session, label: string, frame: number | null, changes: readonly Change[]): Edit | null {
+  return changes.length === 0 ? null : perform(s, { label, frame, changes });
+}
+
 /** Object i's key at `frame` as a KeyValue copy, or null. */
 export function keyAt(engine: Engine, i: number, frame: number): KeyValue | null {
-  const m = engine.timelineOf(i).matrixAt(frame);
-  return m ? { matrix: Array.from(m) } : null;
+  const t = engine.timelineOf(i);
+  const m = t.matrixAt(frame);
+  if (!m) return null;
+  const ease = t.easeAt(frame);
+  return ease === null || ease === 'linear' ? { matrix: Array.from(m) } : { matrix: Array.from(m), ease };
 }
 
 function perform(s: Session, edit: Edit): Edit {
@@ -184,18 +204,32 @@ function applyChange(s: Session, c: Exclude<Change, { kind: 'pose' }>, direction
       const v = redo ? c.after : c.before;
       s.scene.timeline.fps = v;
       s.engine.fps = v;
+      return;
     }
+    case 'playback': return writePlayback(s.scene, s.engine, redo ? c.after : c.before);
   }
 }
 
-/** Writes key slots: every set first, then every removal, so a timeline never runs out of keys midway. */
+/**
+ * Writes key slots. One slot goes through set/remove; many (a dope-sheet
+ * edit) rebuild the key list once and write it with one replaceKeys, so a
+ * paste of 1,000 keys costs O(k log k), not O(k^2). The last key is never
+ * removed (a slot list that would empty the timeline keeps it).
+ */
 function applySlots(engine: Engine, i: number, slots: readonly KeySlot[], redo: boolean): void {
   const timeline = engine.timelineOf(i);
+  if (slots.length === 1) {
+    const slot = slots[0];
+    const v = redo ? slot.after : slot.before;
+    if (v) timeline.set(slot.frame, v.matrix, v.ease ?? 'linear');
+    else timeline.remove(slot.frame);
+    return;
+  }
+  const keys = new Map(timeline.keys().map((k) => [k.frame, k as { frame: number; matrix: ArrayLike<number>; ease: Ease }]));
   for (const slot of slots) {
     const v = redo ? slot.after : slot.before;
-    if (v) timeline.set(slot.frame, v.matrix);
+    if (v) keys.set(slot.frame, { frame: slot.frame, matrix: v.matrix, ease: v.ease ?? 'linear' });
+    else if (keys.size > 1) keys.delete(slot.frame);
   }
-  for (const slot of slots) {
-    if (!(redo ? slot.after : slot.before)) timeline.remove(slot.frame);
-  }
+  timeline.replaceKeys(keys.values());
 }

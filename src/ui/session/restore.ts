@@ -12,7 +12,9 @@ import { Timeline } from '../../anim/timeline';
 import { isMode } from '../../anim/mode';
 import { formatErrors, parseScene, type Scene } from '../../scene';
 import type { AutosaveMeta, ObjectRecord, SceneRecord, StateRecord } from './autosave';
-import type { Change, Edit } from './edits';
+import type { Change, Edit, KeyValue } from './edits';
+import { isEase } from '../../anim/ease';
+import { type PlaybackFields, playbackProblem, writeSceneTiming } from './playfields';
 
 /** A session read back, ready to install. */
 export interface RestoredSession {
@@ -42,6 +44,10 @@ export function restoreSession(records: ReadonlyMap<string, unknown>): { ok: tru
     if (!(sceneRecord.fps > 0) || !isMode(sceneRecord.interpolation)) return { ok: false, message: 'the autosave record "scene" is damaged' };
     scene.timeline.fps = sceneRecord.fps;
     scene.timeline.interpolation = sceneRecord.interpolation;
+    if (sceneRecord.playback) {
+      if (playbackProblem(sceneRecord.playback)) return { ok: false, message: 'the autosave record "scene" is damaged: ' + playbackProblem(sceneRecord.playback) };
+      writeSceneTiming(scene, sceneRecord.playback);
+    }
   }
   for (const [key, value] of records) {
     const m = /^object\/(\d+)$/.exec(key);
@@ -74,7 +80,9 @@ function applyObject(scene: Scene, i: number, r: ObjectRecord): string | null {
     const matrix = r.matrices.subarray(16 * k, 16 * k + 16);
     if (!Number.isInteger(r.frames[k]) || (k > 0 && r.frames[k] <= r.frames[k - 1])) return `key ${k}: frames must be increasing integers`;
     if (!matrix.every(Number.isFinite)) return `key ${k}: the matrix has a non-finite number`;
-    keys.push({ frame: r.frames[k], matrix });
+    const ease = r.eases?.[k] ?? 'linear';
+    if (!isEase(ease)) return `key ${k}: bad ease ${JSON.stringify(ease)}`;
+    keys.push({ frame: r.frames[k], matrix, ease });
   }
   scene.objects[i].timeline = new Timeline(keys);
   scene.objects[i].interpolation = r.interpolation;
@@ -110,9 +118,11 @@ export function isEdit(v: unknown, objects: number): v is Edit {
 function isChange(c: Change, objects: number): boolean {
   const index = (i: number) => Number.isInteger(i) && i >= 0 && i < objects;
   const matrix = (m: readonly number[] | null) => m === null || (Array.isArray(m) && m.length === 16 && m.every(Number.isFinite));
+  const key = (k: KeyValue | null) => k === null || (matrix(k.matrix) && (k.ease === undefined || isEase(k.ease)));
+  const playback = (p: PlaybackFields) => typeof p === 'object' && p !== null && playbackProblem(p) === null;
   switch (c?.kind) {
-    case 'keys': return index(c.object) && Array.isArray(c.slots) && c.slots.every((s) => Number.isInteger(s.frame)
-      && (s.before === null || matrix(s.before.matrix)) && (s.after === null || matrix(s.after.matrix)));
+    case 'keys': return index(c.object) && Array.isArray(c.slots) && c.slots.every((s) => Number.isInteger(s.frame) && key(s.before) && key(s.after));
+    case 'playback': return playback(c.before) && playback(c.after);
     case 'pose': return index(c.object) && matrix(c.before) && matrix(c.after);
     case 'object-mode': return index(c.object) && (c.before === null || isMode(c.before)) && (c.after === null || isMode(c.after));
     case 'scene-mode': return isMode(c.before) && isMode(c.after);

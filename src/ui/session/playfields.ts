@@ -1,0 +1,89 @@
+// The scene's playback fields (design.md 3.6 / 3.9) as one value the studio
+// edits: the timeline's start and end, the play range, the loop mode and the
+// speed. They are read from and written to the scene's timeline (the version
+// 2 fields `loop`, `speed`, `playRange`; absent means the defaults) and the
+// engine's range, so an edit, its undo and the autosave see one record.
+// Invariants: start < end (integers); a play range is [from, to] integers
+// with start <= from < to <= end, or null; speed is finite and non-zero;
+// loop is one of LOOP_MODES; `writePlayback` leaves the default fields
+// absent, so a scene that never used them still saves as version 1.
+// Cost: O(1).
+import type { Engine } from '../../anim';
+import type { Scene } from '../../scene';
+
+/** What playback does at the end of the range. */
+export type LoopMode = 'loop' | 'once' | 'ping-pong';
+
+/** Every loop mode, in the order the studio lists them. */
+export const LOOP_MODES: readonly LoopMode[] = ['loop', 'once', 'ping-pong'];
+
+/** The playback fields of a scene. */
+export interface PlaybackFields {
+  readonly start: number;
+  readonly end: number;
+  readonly loop: LoopMode;
+  readonly speed: number;
+  readonly playRange: readonly [number, number] | null;
+}
+
+/** The speeds the studio offers (the speed input accepts these magnitudes, either sign). */
+export const SPEED_LIMITS: readonly [number, number] = [0.25, 4];
+
+/** The timing fields as the scene's timeline carries them (scene file version 2). */
+interface TimingFields {
+  start: number;
+  end: number;
+  loop?: LoopMode;
+  speed?: number;
+  playRange?: readonly [number, number] | null;
+}
+
+/** The scene's playback fields, defaults filled in. */
+export function readPlayback(scene: Scene): PlaybackFields {
+  const t = scene.timeline as unknown as TimingFields;
+  const r = t.playRange;
+  return { start: t.start, end: t.end, loop: t.loop ?? 'loop', speed: t.speed ?? 1, playRange: r ? [r[0], r[1]] : null };
+}
+
+/** Writes playback fields to the scene's timeline (defaults left absent) and the engine's range. */
+export function writePlayback(scene: Scene, engine: Engine, p: PlaybackFields): void {
+  writeSceneTiming(scene, p);
+  engine.setRange(p.start, p.end);
+}
+
+/** Writes playback fields to the scene's timeline only (before an engine exists). */
+export function writeSceneTiming(scene: Scene, p: PlaybackFields): void {
+  const t = scene.timeline as unknown as TimingFields;
+  t.start = p.start;
+  t.end = p.end;
+  if (p.loop === 'loop') delete t.loop;
+  else t.loop = p.loop;
+  if (p.speed === 1) delete t.speed;
+  else t.speed = p.speed;
+  if (p.playRange) t.playRange = [p.playRange[0], p.playRange[1]];
+  else delete t.playRange;
+}
+
+/** What is wrong with playback fields, or null (used for stored edits and typed values). */
+export function playbackProblem(p: PlaybackFields): string | null {
+  if (!p || !Number.isInteger(p.start) || !Number.isInteger(p.end) || p.start >= p.end) return 'start and end must be integers with start < end';
+  if (!LOOP_MODES.includes(p.loop)) return `loop must be one of ${LOOP_MODES.join(', ')}`;
+  if (!Number.isFinite(p.speed) || p.speed === 0) return 'speed must be a non-zero number';
+  const r = p.playRange;
+  if (r !== null) {
+    if (!Array.isArray(r) || r.length !== 2 || !r.every(Number.isInteger)) return 'the play range must be two integers';
+    if (!(p.start <= r[0] && r[0] < r[1] && r[1] <= p.end)) return `the play range must satisfy ${p.start} <= from < to <= ${p.end}`;
+  }
+  return null;
+}
+
+/** Whether two playback values are the same. */
+export function samePlayback(a: PlaybackFields, b: PlaybackFields): boolean {
+  return a.start === b.start && a.end === b.end && a.loop === b.loop && a.speed === b.speed
+    && (a.playRange === b.playRange || (a.playRange !== null && b.playRange !== null && a.playRange[0] === b.playRange[0] && a.playRange[1] === b.playRange[1]));
+}
+
+/** The frames playback, `[` / `]` and Home / End use: the play range, else start..end. */
+export function playBounds(p: PlaybackFields): [number, number] {
+  return p.playRange ? [p.playRange[0], p.playRange[1]] : [p.start, p.end];
+}
