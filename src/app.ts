@@ -27,7 +27,13 @@ import { TimelineStrip } from './ui/panels/timeline/timeline';
 import { Toolbar } from './ui/panels/toolbar';
 import { AutosaveView } from './ui/panels/autosave';
 import { poseObject, setFps, setObjectMode, setSceneMode } from './ui/session/edits';
-import { PlayClock, clampFrame, wrapFrame } from './ui/session/playback';
+import { PlayClock, clampFrame, stepInBounds } from './ui/session/playback';
+import { playBounds, readPlayback } from './ui/session/playfields';
+import { DopeSheet } from './ui/panels/dopesheet/dopesheet';
+import { copySelection, deleteSelection, pasteText, scaleSelection } from './ui/panels/dopesheet/commands';
+import type { BindingContext } from './ui/input/keys';
+import type { DopeSheetControl } from './ui/actions/host';
+import { isTypingTarget } from './ui/widgets/dom';
 import { SessionStore, type SceneChange } from './ui/session/store';
 import { WorkKeeper } from './ui/storage/keeper';
 import { CameraRig } from './ui/viewport/camerarig';
@@ -61,6 +67,9 @@ export class Studio implements ActionHost {
   readonly overlays: OverlayProvider[] = [];
   /** Issue 5's views: ghosts, motion path, compare view, speed plot (src/ui/viz). */
   readonly viz: Viz;
+  /** Issue 9's dope sheet (src/ui/panels/dopesheet). */
+  readonly dopesheetPanel: DopeSheet;
+  readonly dopesheet: DopeSheetControl;
   private readonly renderer: Renderer;
   private readonly draw = new DrawList();
   private readonly fly = new FlyKeys();
@@ -101,17 +110,26 @@ export class Studio implements ActionHost {
       onUnkey: () => act('unkey'),
     });
     this.viewBar = new ViewBar(act);
+    this.dopesheetPanel = new DopeSheet({
+      store, goTo: (f) => this.goTo(f), status: (m) => this.status.show(m, 6000),
+      scale: (factor) => this.keysDone(scaleSelection(store, this.dopesheetPanel.selection, factor)),
+    });
+    this.dopesheet = this.dopesheetControl();
     const drop = new DropZone(document.body, (f) => void this.files.openFile(f));
     this.layout = new Layout(root, {
       toolbar: this.toolbar.element, outliner: this.outliner.element, inspector: this.inspector.element,
       viewbar: this.viewBar.element, timeline: this.timeline.element, errors: this.errors.element,
-      status: this.status.element, help: this.help.element, drop: drop.element,
+      status: this.status.element, help: this.help.element, drop: drop.element, dock: this.dopesheetPanel.element,
     });
     this.renderer = new Renderer(this.layout.canvas, { onContextRestored: () => this.requestDraw() });
     this.autosaveView = new AutosaveView(() => this.save());
     this.toolbar.fileSlot.append(this.autosaveView.indicator);
     this.layout.stage.append(this.autosaveView.warning);
-    attachKeyboard(this.fly, act);
+    const inDopeSheet: ReadonlySet<BindingContext> = new Set(['dopesheet']), nowhere: ReadonlySet<BindingContext> = new Set();
+    attachKeyboard(this.fly, act, () => (this.dopesheetPanel.open ? inDopeSheet : nowhere));
+    this.toolbar.viewSlot.append(this.dopesheetPanel.toggleButton);
+    this.dopesheetPanel.keySelection.subscribe(() => this.refreshSelection());
+    this.listenClipboard();
     window.addEventListener('keydown', (e) => {
       if (e.key === 'Escape' && this.help.open) this.help.close();
     });
@@ -164,13 +182,19 @@ export class Studio implements ActionHost {
     if (!s) return;
     const f = clampFrame(frame, s.engine.start, s.engine.end);
     s.engine.setFrame(f);
-    if (this.clock.playing) this.clock.start(performance.now(), f);
+    if (this.clock.playing) this.clock.start(readPlayback(s.scene), s.engine.fps, f);
   }
 
-  /** Steps the frame by delta with wrap-around. */
+  /** Steps the frame by delta with wrap-around inside the play range. */
   step(delta: number): void {
     const s = this.store.session;
-    if (s) this.goTo(wrapFrame(Math.round(s.engine.frame), delta, s.engine.start, s.engine.end));
+    if (s) this.goTo(stepInBounds(readPlayback(s.scene), s.engine.frame, delta));
+  }
+
+  /** The play range, else the timeline's start..end. */
+  playBounds(): [number, number] {
+    const s = this.store.session;
+    return s ? playBounds(readPlayback(s.scene)) : [0, 0];
   }
 
   /** Stops playback if it runs. */
@@ -182,7 +206,7 @@ export class Studio implements ActionHost {
     const s = this.store.session;
     if (!s) return;
     if (this.clock.playing) this.clock.stop();
-    else this.clock.start(performance.now(), Math.round(s.engine.frame));
+    else this.clock.start(readPlayback(s.scene), s.engine.fps, s.engine.frame);
     this.toolbar.setPlaying(this.clock.playing);
   }
 
@@ -214,7 +238,23 @@ export class Studio implements ActionHost {
     this.refreshSelection();
     this.toolbar.setMode(s.scene.timeline.interpolation);
     this.toolbar.setFps(s.scene.timeline.fps);
-    if (this.clock.playing) this.clock.start(performance.now(), Math.round(s.engine.frame));
+    this.toolbar.setRange(s.engine.end);
+    this.timeline.setRange(s.engine.start, s.engine.end);
+    this.clock.retime(readPlayback(s.scene), s.engine.fps);
+    if (change.kind === 'undo' || change.kind === 'redo') this.reselectKeys(change);
+    this.dopesheetPanel.invalidate();
+  }
+
+  /** After an undo or redo of a key edit, the dope sheet selects the keys it brought back. */
+  private reselectKeys(change: SceneChange): void {
+    const keys = change.edit?.changes.filter((c) => c.kind === 'keys');
+    if (!keys || keys.length === 0) return;
+    const sel = new Map<number, Set<number>>();
+    for (const c of keys) {
+      const frames = new Set(c.slots.filter((slot) => (change.kind === 'undo' ? slot.before : slot.after)).map((slot) => slot.frame));
+      if (frames.size > 0) sel.set(c.object, frames);
+    }
+    this.dopesheetPanel.setSelection(sel);
   }
 
   /** A new scene: everything that depends on the scene's structure. */
@@ -233,6 +273,7 @@ export class Studio implements ActionHost {
     this.timeline.setRange(t.start, t.end);
     this.toolbar.setRange(t.end);
     this.outliner.setTitle(scene.name);
+    this.dopesheetPanel.setObjects(scene.objects.map((o) => (o.parent === null ? -1 : engine.indexOf(o.parent))));
     document.title = `${scene.name} — Inbetween`;
     this.errors.clear();
     this.shownFrame = Number.NaN;
@@ -244,6 +285,7 @@ export class Studio implements ActionHost {
     this.outliner.setSelected(i);
     this.draw.setSelected(i);
     this.refreshSelection();
+    this.dopesheetPanel.invalidate();
     this.dirty = true;
   }
 
@@ -257,8 +299,9 @@ export class Studio implements ActionHost {
     if (!s) return;
     const e = s.engine;
     if (this.clock.playing) {
-      const f = this.clock.frameAt(now, e.fps, e.start, e.end);
+      const f = this.clock.frame();
       if (f !== e.frame) e.setFrame(f);
+      if (!this.clock.playing) this.toolbar.setPlaying(false); // `once` reached its end
     }
     if (this.fly.active() || this.flying) {
       this.flying = this.fly.apply(now, this.keySink);
@@ -289,6 +332,7 @@ export class Studio implements ActionHost {
     const f = Math.round(e.frame);
     this.toolbar.setFrame(f);
     this.timeline.setFrame(f);
+    this.dopesheetPanel.invalidate();
     this.refreshKeyState();
     this.keeper?.saver?.viewChanged();
   }
@@ -308,6 +352,7 @@ export class Studio implements ActionHost {
     const s = this.store.session;
     const i = this.store.selected;
     this.timeline.setKeys(s && i >= 0 ? s.engine.timelineOf(i).frames() : []);
+    this.timeline.setSelectedKeys(i >= 0 ? this.dopesheetPanel.selection.get(i) : undefined);
     const o = s && i >= 0 ? s.scene.objects[i] : null;
     this.inspector.show(o && s ? {
       name: o.name, mesh: o.mesh ?? '(group)', material: o.material ?? '(default)', parent: o.parent ?? '(none)',
@@ -323,6 +368,46 @@ export class Studio implements ActionHost {
     const t = s.engine.timelineOf(i);
     const f = Math.round(s.engine.frame);
     this.inspector.setKeyState(f, t.has(f), t.size, s.engine.isPosed(i));
+  }
+
+  // ---- dope sheet ----
+
+  private dopesheetControl(): DopeSheetControl {
+    const panel = this.dopesheetPanel;
+    return {
+      toggle: () => panel.toggle(),
+      selectAll: () => panel.selectAll(),
+      escape: () => panel.escape(),
+      deleteSelected: () => {
+        if (this.store.session) this.keysDone(deleteSelection(this.store, panel.selection));
+      },
+    };
+  }
+
+  /** Shows a key command's message and selects what it produced. */
+  private keysDone(r: { message: string; result: { selection: Map<number, Set<number>> } | null }): void {
+    this.status.show(r.message, 6000);
+    if (r.result) this.dopesheetPanel.setSelection(r.result.selection);
+  }
+
+  /** Ctrl+C / Ctrl+V through the document's copy and paste events (JSON in the system clipboard). */
+  private listenClipboard(): void {
+    const active = (e: ClipboardEvent) => this.dopesheetPanel.open && !!this.store.session && !isTypingTarget(e.target) && !this.help.open;
+    document.addEventListener('copy', (e) => {
+      if (!active(e)) return;
+      const text = copySelection(this.store.session!, this.dopesheetPanel.selection);
+      if (text === null) return this.status.show('Select keys in the dope sheet to copy them.');
+      e.clipboardData?.setData('text/plain', text);
+      e.preventDefault();
+      const n = [...this.dopesheetPanel.selection.values()].reduce((sum, f) => sum + f.size, 0);
+      this.status.show(`Copied ${n} key${n === 1 ? '' : 's'}.`);
+    });
+    document.addEventListener('paste', (e) => {
+      if (!active(e)) return;
+      e.preventDefault();
+      const r = pasteText(this.store, e.clipboardData?.getData('text/plain') ?? '');
+      this.keysDone(r);
+    });
   }
 
   private syncHistory(): void {

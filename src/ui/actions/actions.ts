@@ -17,8 +17,8 @@ const frameActions = {
   'next-frame': (h) => h.step(1),
   'prev-key': (h) => jumpKey(h, -1),
   'next-key': (h) => jumpKey(h, 1),
-  'first-frame': (h) => h.goTo(h.store.session?.engine.start ?? 0),
-  'last-frame': (h) => h.goTo(h.store.session?.engine.end ?? 0),
+  'first-frame': (h) => h.goTo(h.playBounds()[0]),
+  'last-frame': (h) => h.goTo(h.playBounds()[1]),
   'play': (h) => h.togglePlay(),
 } satisfies Partial<Record<Action, Handler>>;
 
@@ -65,9 +65,16 @@ const fileActions = {
   'save': (h) => h.save(),
 } satisfies Partial<Record<Action, Handler>>;
 
+const dopesheetActions = {
+  'dopesheet': (h) => h.dopesheet.toggle(),
+  'select-all-keys': (h) => h.dopesheet.selectAll(),
+  'clear-keys': (h) => h.dopesheet.escape(),
+  'delete-keys': (h) => h.dopesheet.deleteSelected(),
+} satisfies Partial<Record<Action, Handler>>;
+
 /** Every action's handler. */
 export const HANDLERS: Readonly<Record<Action, Handler>> = {
-  ...frameActions, ...keyActions, ...toolActions, ...viewActions, ...fileActions,
+  ...frameActions, ...keyActions, ...toolActions, ...viewActions, ...fileActions, ...dopesheetActions,
 };
 
 /** Performs `action` on `host`. */

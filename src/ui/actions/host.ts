@@ -19,6 +19,8 @@ export interface FrameControl {
   /** Goes to an integer frame (clamped). */
   goTo(frame: number): void;
   togglePlay(): void;
+  /** The frames playback, `[` / `]` and Home / End use (the play range, else the timeline). */
+  playBounds(): [number, number];
 }
 
 /** Everything the action handlers use. */
@@ -31,6 +33,7 @@ export interface ActionHost extends FrameControl {
   readonly timeline: { readonly pinned: boolean; setPinned(pinned: boolean): void };
   readonly viz: { toggle(feature: VizFeature): void };
   readonly view: ViewControl;
+  readonly dopesheet: DopeSheetControl;
   /** Refreshes the tool buttons and the manipulator after a tool change. */
   syncTools(): void;
   /** Opens the file chooser. */
@@ -42,4 +45,12 @@ export interface ActionHost extends FrameControl {
 /** View framing and the grid. */
 export interface ViewControl {
   grid: boolean;
+}
+
+/** The dope sheet's key commands. */
+export interface DopeSheetControl {
+  toggle(): void;
+  selectAll(): void;
+  escape(): void;
+  deleteSelected(): void;
 }

@@ -9,17 +9,17 @@
 // Cost: one table scan per key event.
 import { isTypingTarget } from '../widgets/dom';
 import { FlyKeys } from './fly';
-import { type Action, matchBinding } from './keys';
+import { type Action, type BindingContext, BINDINGS, matchBinding } from './keys';
 
-/** Attaches the dispatcher; actions go to `onAction`, fly keys into `fly`. */
-export function attachKeyboard(fly: FlyKeys, onAction: (action: Action) => void): void {
+/** Attaches the dispatcher; actions go to `onAction`, fly keys into `fly`; `contexts` says which panels' bindings act. */
+export function attachKeyboard(fly: FlyKeys, onAction: (action: Action) => void, contexts: () => ReadonlySet<BindingContext> = () => new Set()): void {
   window.addEventListener('keydown', (e) => {
     if (isTypingTarget(e.target)) {
       fly.clear();
       if (e.key === 'Escape') (e.target as HTMLElement).blur();
       return;
     }
-    const binding = matchBinding(e);
+    const binding = matchBinding(e, BINDINGS, contexts());
     if (binding) {
       e.preventDefault();
       fly.chord();

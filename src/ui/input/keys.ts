@@ -16,7 +16,11 @@ export type Action =
   | 'translate' | 'rotate' | 'scale' | 'parent-space'
   | 'next-camera' | 'prev-camera' | 'orbit' | 'fly'
   | 'open' | 'save' | 'undo' | 'redo' | 'help'
-  | 'ghosts' | 'motion-path' | 'compare' | 'speed';
+  | 'ghosts' | 'motion-path' | 'compare' | 'speed'
+  | 'dopesheet' | 'select-all-keys' | 'clear-keys' | 'delete-keys';
+
+/** Where a binding acts: everywhere (no `when`) or only while that panel is open. */
+export type BindingContext = 'dopesheet';
 
 /** One row of the table: the keys (event.key values) that trigger an action. */
 export interface Binding {
@@ -28,6 +32,8 @@ export interface Binding {
   readonly shift?: boolean;
   /** Whether auto-repeat (a held key) fires again. */
   readonly repeat?: boolean;
+  /** Acts only while this context is active (the dope sheet is open). */
+  readonly when?: BindingContext;
   /** What the help overlay shows as the key and the description. */
   readonly label: string;
   readonly help: string;
@@ -65,8 +71,14 @@ export const BINDINGS: readonly Binding[] = [
   { action: 'motion-path', keys: ['j'], label: 'j', help: 'motion path of the selected object' },
   { action: 'compare', keys: ['c'], label: 'c', help: 'compare view: one pane per interpolation mode' },
   { action: 'speed', keys: ['k'], label: 'k', help: 'speed plot of the selected object' },
+  { action: 'dopesheet', keys: ['u'], label: 'u', help: 'dope sheet: every key of every object' },
+  { action: 'select-all-keys', keys: ['a'], ctrl: true, shift: false, when: 'dopesheet', label: 'Ctrl+A', help: 'dope sheet: select every key' },
+  { action: 'clear-keys', keys: ['Escape'], when: 'dopesheet', label: 'Escape', help: 'dope sheet: cancel the drag, else clear the key selection' },
+  { action: 'delete-keys', keys: ['Delete', 'Backspace'], when: 'dopesheet', label: 'Delete', help: 'dope sheet: delete the selected keys (each object keeps one)' },
   { action: 'help', keys: ['?'], label: '?', help: 'show / hide this help' },
 ];
+
+const NO_CONTEXT: ReadonlySet<BindingContext> = new Set();
 
 /** The parts of a KeyboardEvent the matcher reads (so it runs in Node tests). */
 export interface KeyLike {
@@ -89,11 +101,12 @@ function sameKey(bindingKey: string, eventKey: string): boolean {
   return bindingKey === eventKey;
 }
 
-/** The binding an event triggers, or null. */
-export function matchBinding(e: KeyLike, table: readonly Binding[] = BINDINGS): Binding | null {
+/** The binding an event triggers in the active contexts, or null. */
+export function matchBinding(e: KeyLike, table: readonly Binding[] = BINDINGS, contexts: ReadonlySet<BindingContext> = NO_CONTEXT): Binding | null {
   const ctrl = hasCtrl(e);
   if (e.altKey && !e.ctrlKey) return null; // Alt+key belongs to the browser / OS
   for (const b of table) {
+    if (b.when && !contexts.has(b.when)) continue;
     if (Boolean(b.ctrl) !== ctrl) continue;
     if (ctrl && Boolean(b.shift) !== e.shiftKey) continue;
     if (e.repeat && !b.repeat) continue;
@@ -111,4 +124,8 @@ export const HELD_HELP: readonly (readonly [string, string])[] = [
   ['drag', 'orbit the camera (or drag a manipulator handle)'],
   ['wheel', 'zoom'],
   ['right-click, Ctrl+click', 'pick the object under the pointer'],
+  ['Ctrl+C / Ctrl+V', 'dope sheet: copy the selected keys / paste at the current frame (system clipboard)'],
+  ['dope sheet: click, Shift+click, drag a box', 'select keys (Shift adds)'],
+  ['dope sheet: drag a key / Ctrl+drag', 'move the selected keys / scale them about the current frame'],
+  ['dope sheet: Ctrl+wheel / Shift+wheel', 'zoom / pan in time'],
 ];

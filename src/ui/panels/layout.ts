@@ -19,6 +19,8 @@ export interface LayoutParts {
   status: HTMLElement;
   help: HTMLElement;
   drop: HTMLElement;
+  /** Docked below the viewport (the dope sheet); hidden panels take no room. */
+  dock?: HTMLElement;
 }
 
 /** The page, built into `root` (usually document.body). */
@@ -31,7 +33,8 @@ export class Layout {
     this.canvas = el('canvas', { attrs: { id: 'viewport', 'aria-label': '3D viewport: right-click or Ctrl+click picks, drag orbits, wheel zooms' } });
     this.panes = el('div', { class: 'panes', attrs: { 'aria-hidden': 'true' } });
     this.stage = el('main', { class: 'stage' }, [this.canvas, this.panes, parts.viewbar, parts.errors, parts.status, parts.timeline]);
-    const workspace = el('div', { class: 'workspace' }, [parts.outliner, this.stage, parts.inspector]);
+    const center = el('div', { class: 'center' }, parts.dock ? [this.stage, parts.dock] : [this.stage]);
+    const workspace = el('div', { class: 'workspace' }, [parts.outliner, center, parts.inspector]);
     root.replaceChildren(parts.toolbar, workspace, parts.drop, parts.help);
   }
 

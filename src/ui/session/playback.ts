@@ -1,16 +1,19 @@
-// Frame arithmetic for the studio: wrap-around stepping and the time-based
-// playback clock. Playback is anchored at (time, frame) when it starts, so the
-// frame shown is always start-frame + elapsed-seconds x fps: a slow machine
-// drops frames, it never slows the animation down.
-// Invariants: every frame returned is an integer in [start, end].
-// Cost: O(1), no allocation.
+// Frame arithmetic for the studio and its play clock. Playback runs on the
+// anim layer's sequencer (anim/clock.ts: loop, once, ping-pong, speed, the
+// play range), anchored at (time, frame) when it starts, so the frame shown
+// is always the anchor moved by elapsed-seconds x fps x |speed| frames: a
+// slow machine drops frames, it never slows the animation down.
+// Invariants: every frame returned is an integer inside the play bounds;
+// the clock reads time only through the injected `now` (performance.now in
+// the page, a counter in tests); changing the playback fields mid-play
+// re-anchors, so playback continues from where it is.
+// Cost: O(1), no allocation per frame.
+import { PlaySequencer, stepFrame, type PlaySpec } from '../../anim/clock';
+import { type PlaybackFields, playBounds, toPlaySpec } from './playfields';
 
 /** `frame` moved by `delta`, wrapping around the inclusive range [start, end]. */
 export function wrapFrame(frame: number, delta: number, start: number, end: number): number {
-  const length = end - start + 1;
-  if (length <= 1) return start;
-  const offset = (((Math.round(frame) - start + delta) % length) + length) % length;
-  return start + offset;
+  return stepFrame(frame, delta, start, end);
 }
 
 /** `frame` clamped into [start, end] and rounded to an integer. */
@@ -18,31 +21,44 @@ export function clampFrame(frame: number, start: number, end: number): number {
   return Math.min(end, Math.max(start, Math.round(frame)));
 }
 
-/** The wall-clock anchor of playback. */
+/** The studio's play clock: the sequencer under the scene's playback fields. */
 export class PlayClock {
-  private anchorTime = 0;
-  private anchorFrame = 0;
-  private on = false;
+  private readonly sequencer: PlaySequencer;
+  private spec: PlaySpec | null = null;
 
-  get playing(): boolean {
-    return this.on;
+  constructor(now: () => number = () => performance.now()) {
+    this.sequencer = new PlaySequencer(now);
   }
 
-  /** Starts (or re-anchors) playback at `frame`, time `now` in milliseconds. */
-  start(now: number, frame: number): void {
-    this.anchorTime = now;
-    this.anchorFrame = frame;
-    this.on = true;
+  get playing(): boolean {
+    return this.sequencer.playing;
+  }
+
+  /** Starts (or restarts) playback at `frame` under `fields` at `fps`. */
+  start(fields: PlaybackFields, fps: number, frame: number): void {
+    this.spec = toPlaySpec(fields, fps);
+    this.sequencer.start(this.spec, frame);
   }
 
   /** Stops playback. */
   stop(): void {
-    this.on = false;
+    this.sequencer.stop();
   }
 
-  /** The frame to show at time `now` (ms) for `fps`, wrapping in [start, end]. */
-  frameAt(now: number, fps: number, start: number, end: number): number {
-    const elapsed = Math.max(0, now - this.anchorTime) / 1000;
-    return wrapFrame(this.anchorFrame, Math.floor(elapsed * fps + 1e-9), start, end);
+  /** The playback fields or fps changed: continue from the frame reached, under the new ones. */
+  retime(fields: PlaybackFields, fps: number): void {
+    if (this.spec && this.playing) this.sequencer.reanchor(this.spec);
+    this.spec = toPlaySpec(fields, fps);
   }
+
+  /** The frame to show now (after `once` reached its end, `playing` turns false). */
+  frame(): number {
+    return this.spec ? this.sequencer.current(this.spec).frame : 0;
+  }
+}
+
+/** `[` / `]` inside the play bounds of `fields`. */
+export function stepInBounds(fields: PlaybackFields, frame: number, delta: number): number {
+  const [from, to] = playBounds(fields);
+  return stepFrame(frame, delta, from, to);
 }

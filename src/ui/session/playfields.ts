@@ -9,13 +9,10 @@
 // absent, so a scene that never used them still saves as version 1.
 // Cost: O(1).
 import type { Engine } from '../../anim';
+import { LOOP_MODES, type LoopMode, type PlaySpec } from '../../anim/clock';
 import type { Scene } from '../../scene';
 
-/** What playback does at the end of the range. */
-export type LoopMode = 'loop' | 'once' | 'ping-pong';
-
-/** Every loop mode, in the order the studio lists them. */
-export const LOOP_MODES: readonly LoopMode[] = ['loop', 'once', 'ping-pong'];
+export { LOOP_MODES, type LoopMode };
 
 /** The playback fields of a scene. */
 export interface PlaybackFields {
@@ -86,4 +83,10 @@ export function samePlayback(a: PlaybackFields, b: PlaybackFields): boolean {
 /** The frames playback, `[` / `]` and Home / End use: the play range, else start..end. */
 export function playBounds(p: PlaybackFields): [number, number] {
   return p.playRange ? [p.playRange[0], p.playRange[1]] : [p.start, p.end];
+}
+
+/** The sequencer's spec (anim/clock.ts) for these fields at `fps`. */
+export function toPlaySpec(p: PlaybackFields, fps: number): PlaySpec {
+  const [from, to] = playBounds(p);
+  return { fps, speed: p.speed, loop: p.loop, from, to };
 }

@@ -1,41 +1,106 @@
+// The studio's play clock over the anim sequencer, under an injected clock:
+// time-based frames, loop, once, ping-pong (exactly 0..N..0), negative speed,
+// the play range, and re-anchoring when the fields change mid-play.
 import { describe, expect, it } from 'vitest';
-import { clampFrame, PlayClock, wrapFrame } from '../../../src/ui/session/playback';
+import { clampFrame, PlayClock, stepInBounds, wrapFrame } from '../../../src/ui/session/playback';
+import type { PlaybackFields } from '../../../src/ui/session/playfields';
 
-describe('wrapFrame', () => {
+const fields = (over: Partial<PlaybackFields> = {}): PlaybackFields => ({ start: 0, end: 100, loop: 'loop', speed: 1, playRange: null, ...over });
+
+/** A clock whose time (ms) the test sets. */
+function clock() {
+  const time = { now: 0 };
+  return { time, c: new PlayClock(() => time.now) };
+}
+
+/** The frames shown at each of `n` ticks of one frame's time at `fps`. */
+function frames(c: PlayClock, time: { now: number }, fps: number, n: number): number[] {
+  const out: number[] = [];
+  for (let k = 0; k < n; k++) {
+    time.now = (k * 1000) / fps;
+    out.push(c.frame());
+  }
+  return out;
+}
+
+describe('wrapFrame and clampFrame', () => {
   it('steps and wraps at both ends of the inclusive range', () => {
-    expect(wrapFrame(5, 1, 0, 10)).toBe(6);
-    expect(wrapFrame(10, 1, 0, 10)).toBe(0);
-    expect(wrapFrame(0, -1, 0, 10)).toBe(10);
-    expect(wrapFrame(-5, -1, -5, 5)).toBe(5);
-    expect(wrapFrame(3, 25, 0, 10)).toBe(6);
-    expect(wrapFrame(7, 0, 7, 7)).toBe(7);
+    expect(wrapFrame(0, -1, 0, 30)).toBe(30);
+    expect(wrapFrame(30, 1, 0, 30)).toBe(0);
+    expect(wrapFrame(5, 3, 0, 30)).toBe(8);
   });
+
   it('clampFrame rounds into range', () => {
-    expect(clampFrame(3.6, 0, 10)).toBe(4);
-    expect(clampFrame(-2, 0, 10)).toBe(0);
-    expect(clampFrame(99, 0, 10)).toBe(10);
+    expect(clampFrame(-3, 0, 10)).toBe(0);
+    expect(clampFrame(4.6, 0, 10)).toBe(5);
+    expect(clampFrame(12, 0, 10)).toBe(10);
+  });
+
+  it('[ and ] stay inside the play range', () => {
+    expect(stepInBounds(fields({ playRange: [10, 20] }), 20, 1)).toBe(10);
+    expect(stepInBounds(fields({ playRange: [10, 20] }), 10, -1)).toBe(20);
+    expect(stepInBounds(fields(), 100, 1)).toBe(0);
   });
 });
 
 describe('PlayClock', () => {
   it('derives the frame from elapsed time, not from the number of ticks', () => {
-    const c = new PlayClock();
-    c.start(1000, 4);
-    expect(c.playing).toBe(true);
-    expect(c.frameAt(1000, 24, 0, 100)).toBe(4);
-    expect(c.frameAt(1000 + 1000 / 24 - 1, 24, 0, 100)).toBe(4);
-    expect(c.frameAt(1000 + 1000 / 24, 24, 0, 100)).toBe(5);
-    // a 2-second stall skips 48 frames instead of slowing down
-    expect(c.frameAt(3000, 24, 0, 100)).toBe(52);
+    const { time, c } = clock();
+    time.now = 1000;
+    c.start(fields(), 24, 4);
+    expect(c.frame()).toBe(4);
+    time.now = 1000 + 1000 / 24 - 1;
+    expect(c.frame()).toBe(4);
+    time.now = 1000 + 1000 / 24;
+    expect(c.frame()).toBe(5);
+    time.now = 3000;
+    expect(c.frame()).toBe(52);
   });
-  it('wraps at the end of the range', () => {
-    const c = new PlayClock();
-    c.start(0, 95);
-    expect(c.frameAt(500, 20, 0, 100)).toBe(4); // 95 + 10 = 105 -> 105 - 101
+
+  it('loop wraps inside the play range', () => {
+    const { time, c } = clock();
+    c.start(fields({ playRange: [3, 6] }), 10, 3);
+    expect(frames(c, time, 10, 10)).toEqual([3, 4, 5, 6, 3, 4, 5, 6, 3, 4]);
   });
+
+  it('ping-pong runs exactly 0..N..0', () => {
+    const { time, c } = clock();
+    c.start(fields({ loop: 'ping-pong', start: 0, end: 4 }), 24, 0);
+    expect(frames(c, time, 24, 13)).toEqual([0, 1, 2, 3, 4, 3, 2, 1, 0, 1, 2, 3, 4]);
+  });
+
+  it('once stops on the last frame', () => {
+    const { time, c } = clock();
+    c.start(fields({ loop: 'once', playRange: [0, 3] }), 10, 0);
+    expect(frames(c, time, 10, 6)).toEqual([0, 1, 2, 3, 3, 3]);
+    expect(c.playing).toBe(false);
+  });
+
+  it('negative speed plays backwards, at its magnitude', () => {
+    const { time, c } = clock();
+    c.start(fields({ speed: -2, playRange: [0, 5] }), 10, 5);
+    expect(frames(c, time, 10, 5)).toEqual([5, 3, 1, 5, 3]);
+  });
+
+  it('a quarter speed shows each frame four ticks long', () => {
+    const { time, c } = clock();
+    c.start(fields({ speed: 0.25 }), 8, 0);
+    expect(frames(c, time, 8, 9)).toEqual([0, 0, 0, 0, 1, 1, 1, 1, 2]);
+  });
+
+  it('changing the fields mid-play continues from the frame reached', () => {
+    const { time, c } = clock();
+    c.start(fields(), 10, 0);
+    time.now = 500;
+    expect(c.frame()).toBe(5);
+    c.retime(fields({ speed: -1 }), 10);
+    time.now = 700;
+    expect(c.frame()).toBe(3);
+  });
+
   it('stops', () => {
-    const c = new PlayClock();
-    c.start(0, 0);
+    const { c } = clock();
+    c.start(fields(), 24, 0);
     c.stop();
     expect(c.playing).toBe(false);
   });

@@ -36,6 +36,7 @@ export class TimelineStrip {
   private end = 0;
   private frame = 0;
   private keyFrames: readonly number[] = [];
+  private selectedKeys: ReadonlySet<number> = new Set();
   private tickWidth = -1;
   private scrubbing = false;
   private near = false;
@@ -90,6 +91,12 @@ export class TimelineStrip {
     this.placeMarkers();
   }
 
+  /** Marks the markers of keys selected in the dope sheet (class `selected`). */
+  setSelectedKeys(frames: ReadonlySet<number> | undefined): void {
+    this.selectedKeys = frames ?? new Set();
+    for (const m of this.markers.children) (m as HTMLElement).classList.toggle('selected', this.selectedKeys.has(Number((m as HTMLElement).dataset.frame)));
+  }
+
   /** Pinned: always shown; unpinned: revealed on hover near the bottom edge. */
   setPinned(pinned: boolean): void {
     this.element.classList.toggle('pinned', pinned);
@@ -110,6 +117,7 @@ export class TimelineStrip {
         const m = el('div', { class: 'tl-marker', testid: 'keyframe-marker', attrs: { 'data-frame': String(f), title: `key at frame ${f}` } });
         m.style.left = `${this.percent(f)}%`;
         m.classList.toggle('current', f === this.frame);
+        m.classList.toggle('selected', this.selectedKeys.has(f));
         return m;
       }),
     );

@@ -1,0 +1,90 @@
+// What the dope sheet does to the scene's keys, each as one undoable Edit
+// through the store: commit a previewed drag, scale by a typed factor,
+// delete, paste clipboard keys; and the snapshot / preview helpers the
+// gestures use. Messages for the status line come back as text.
+// Invariants: every edit is built from a snapshot by session/keyops.ts and
+// is one Edit with 'keys' changes (undo, autosave and reload see one step);
+// a preview writes each affected timeline once (replaceKeys) and is never
+// recorded; pasted text that is not Inbetween keys changes nothing.
+// Cost: O(k log k) per affected object.
+import type { Session } from '../../session/edits';
+import { keyEdit } from '../../session/edits';
+import { countSelected, deleteKeys, keyChanges, pasteKeys, scaleKeys, type KeyOpResult, type KeySelection, type KeySnapshot } from '../../session/keyops';
+import { clipText, copyKeys, parseClip, pasteTargets } from '../../session/clipboard';
+import type { SessionStore } from '../../session/store';
+
+/** The keys of the selected objects now. */
+export function snapshotKeys(s: Session, sel: KeySelection): KeySnapshot {
+  const snap = new Map<number, ReturnType<ReturnType<Session['engine']['timelineOf']>['keys']>>();
+  for (const i of sel.keys()) if (i >= 0 && i < s.engine.size) snap.set(i, s.engine.timelineOf(i).keys());
+  return snap;
+}
+
+/** Writes a result live (null: the snapshot back), one replaceKeys per object. */
+export function previewKeys(s: Session, snap: KeySnapshot, result: KeyOpResult | null): void {
+  for (const [i, keys] of snap) s.engine.timelineOf(i).replaceKeys(result?.keys.get(i) ?? keys);
+}
+
+/** Records a result as one edit; returns the status message (with replacements and refusals). */
+export function commitKeys(store: SessionStore, snap: KeySnapshot, result: KeyOpResult, label: string): string {
+  const s = store.session!;
+  previewKeys(s, snap, null);
+  store.commit(keyEdit(s, label, null, keyChanges(snap, result.keys)));
+  return describe(s, label, result);
+}
+
+/** Scales the selection by `factor` about the current frame. */
+export function scaleSelection(store: SessionStore, sel: KeySelection, factor: number): { message: string; result: KeyOpResult | null } {
+  const s = store.session!;
+  const n = countSelected(sel);
+  if (n === 0) return { message: 'Select keys in the dope sheet first (click, Shift+click, drag a box, Ctrl+A).', result: null };
+  const pivot = Math.round(s.engine.frame);
+  const snap = snapshotKeys(s, sel);
+  const result = scaleKeys(snap, sel, pivot, factor);
+  return { message: commitKeys(store, snap, result, `scale ${n} key${n === 1 ? '' : 's'} by ${factor}x about ${pivot}`), result };
+}
+
+/** Deletes the selected keys (each object keeps one). */
+export function deleteSelection(store: SessionStore, sel: KeySelection): { message: string; result: KeyOpResult | null } {
+  const s = store.session!;
+  const n = countSelected(sel);
+  if (n === 0) return { message: 'No keys selected.', result: null };
+  const snap = snapshotKeys(s, sel);
+  const result = deleteKeys(snap, sel);
+  const removed = [...result.keys].reduce((sum, [i, keys]) => sum + snap.get(i)!.length - keys.length, 0);
+  if (removed > 0) store.commit(keyEdit(s, `delete ${removed} key${removed === 1 ? '' : 's'}`, null, keyChanges(snap, result.keys)));
+  const kept = result.kept.map((i) => s.engine.nameOf(i));
+  const parts = removed > 0 ? [`Deleted ${removed} key${removed === 1 ? '' : 's'}.`] : [];
+  if (kept.length > 0) parts.push(`${kept.join(', ')} kept ${kept.length === 1 ? 'its' : 'their'} last key: an object keeps at least one.`);
+  return { message: parts.join(' '), result };
+}
+
+/** The clipboard text of the selected keys, or null when none are selected. */
+export function copySelection(s: Session, sel: KeySelection): string | null {
+  if (countSelected(sel) === 0) return null;
+  return clipText(copyKeys(snapshotKeys(s, sel), sel, (i) => s.engine.nameOf(i)));
+}
+
+/** Pastes clipboard text at the current frame; an error message when it is not Inbetween keys. */
+export function pasteText(store: SessionStore, text: string): { ok: boolean; message: string; result: KeyOpResult | null } {
+  const s = store.session!;
+  const parsed = parseClip(text);
+  if (!parsed.ok) return { ok: false, message: parsed.message, result: null };
+  const { paste, skipped } = pasteTargets(parsed.clip, (name) => s.engine.indexOf(name), store.selected);
+  if (paste.size === 0) return { ok: false, message: `Nothing to paste onto: this scene has no ${skipped.join(', ')}.`, result: null };
+  const frame = Math.round(s.engine.frame);
+  const snap = snapshotKeys(s, new Map([...paste.keys()].map((i) => [i, new Set<number>()])));
+  const result = pasteKeys(snap, paste, frame);
+  const n = [...paste.values()].reduce((sum, keys) => sum + keys.length, 0);
+  store.commit(keyEdit(s, `paste ${n} key${n === 1 ? '' : 's'} at ${frame}`, null, keyChanges(snap, result.keys)));
+  const extra = skipped.length > 0 ? ` Skipped keys of ${skipped.join(', ')} (not in this scene).` : '';
+  return { ok: true, message: describe(s, `paste ${n} key${n === 1 ? '' : 's'} at ${frame}`, result) + extra, result };
+}
+
+function describe(s: Session, label: string, r: KeyOpResult): string {
+  const parts = [label[0].toUpperCase() + label.slice(1) + '.'];
+  if (r.replaced > 0) parts.push(`Replaced ${r.replaced} key${r.replaced === 1 ? '' : 's'} at the landing frames.`);
+  if (r.merged > 0) parts.push(`${r.merged} key${r.merged === 1 ? '' : 's'} merged (rounded onto one frame).`);
+  void s;
+  return parts.join(' ');
+}
