@@ -121,6 +121,34 @@ export function value(k: KeyData): KeyValue {
   return { matrix: Array.from(k.matrix), ease: k.ease };
 }
 
+/**
+ * Box selection: the keys of rows rowA..rowB (indices into `order`, the
+ * objects in outliner order) whose frames lie in [frameA, frameB].
+ * O(rows x log keys + keys picked).
+ */
+export function boxSelect(framesOf: (i: number) => readonly number[], order: readonly number[], rowA: number, rowB: number, frameA: number, frameB: number): Map<number, Set<number>> {
+  const out = new Map<number, Set<number>>();
+  for (let r = Math.max(0, rowA); r <= Math.min(order.length - 1, rowB); r++) {
+    const i = order[r];
+    const frames = framesOf(i);
+    const picked = new Set<number>();
+    for (let k = lowerBound(frames, frameA); k < frames.length && frames[k] <= frameB; k++) picked.add(frames[k]);
+    if (picked.size > 0) out.set(i, picked);
+  }
+  return out;
+}
+
+/** First index with frames[k] >= f (binary search). */
+export function lowerBound(frames: readonly number[], f: number): number {
+  let lo = 0, hi = frames.length;
+  while (lo < hi) {
+    const mid = (lo + hi) >>> 1;
+    if (frames[mid] < f) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
 function retime(snap: KeySnapshot, sel: KeySelection, to: (frame: number) => number): KeyOpResult {
   const out = emptyResult();
   let replaced = 0, merged = 0;

@@ -11,7 +11,7 @@
 // Cost: a render is O(rows in view x log keys + keys in view).
 import { button, el, setPressed } from '../../widgets/dom';
 import { tickFrames, tickSteps } from '../../widgets/ticks';
-import type { KeySelection } from '../../session/keyops';
+import { boxSelect, lowerBound, type KeySelection } from '../../session/keyops';
 import { Emitter } from '../../session/signal';
 import type { SessionStore } from '../../session/store';
 import { readPlayback, type PlaybackFields } from '../../session/playfields';
@@ -284,16 +284,8 @@ export class DopeSheet {
 
   private keysInBox(rowA: number, rowB: number, fa: number, fb: number): Map<number, Set<number>> {
     const s = this.host.store.session!;
-    const out = new Map<number, Set<number>>();
     const half = 5 / this.ppf; // a key is 10 px wide: touching it counts
-    for (let r = Math.max(0, rowA); r <= Math.min(this.order.length - 1, rowB); r++) {
-      const i = this.order[r];
-      const frames = s.engine.timelineOf(i).frames();
-      const picked = new Set<number>();
-      for (let k = lowerBound(frames, fa - half); k < frames.length && frames[k] <= fb + half; k++) picked.add(frames[k]);
-      if (picked.size > 0) out.set(i, picked);
-    }
-    return out;
+    return boxSelect((i) => s.engine.timelineOf(i).frames(), this.order, rowA, rowB, fa - half, fb + half);
   }
 
   private showBox(b: { x0: number; y0: number; x1: number; y1: number } | null): void {
@@ -374,15 +366,4 @@ function cycles(parents: readonly number[], i: number): boolean {
   let steps = 0;
   for (let j = parents[i]; j >= 0 && j < parents.length; j = parents[j]) if (j === i || ++steps > parents.length) return true;
   return false;
-}
-
-/** First index with frames[k] >= f. */
-function lowerBound(frames: readonly number[], f: number): number {
-  let lo = 0, hi = frames.length;
-  while (lo < hi) {
-    const mid = (lo + hi) >>> 1;
-    if (frames[mid] < f) lo = mid + 1;
-    else hi = mid;
-  }
-  return lo;
 }

@@ -1,0 +1,245 @@
+// The dope sheet (design.md 3.9) with real pointer and key events in the real
+// page: selection gestures, drag move and Ctrl+drag scale (each undone), the
+// scale input, Delete and its refusal, copy / paste through the system
+// clipboard and a bad clipboard, the play range / loop / speed controls
+// (saved in the file as version 2, undone), playback under page.clock, and
+// a golden screenshot.
+import type { Page } from '@playwright/test';
+import { expect, openScene, selectObject, test, testScene, translation } from './fixtures';
+
+const scene = testScene({
+  objects: [
+    { name: 'Box', parent: null, mesh: 'Cube', material: 'Red', matrix: translation(0, 0.5, 0),
+      keyframes: [{ frame: 0, matrix: translation(-2, 0.5, 0) }, { frame: 10, matrix: translation(0, 1.5, 0) }, { frame: 20, matrix: translation(2, 0.5, 0) }] },
+    { name: 'Ball', parent: 'Box', mesh: 'Sphere', material: 'Blue', matrix: translation(0, 1.2, 0, 0.5) },
+    { name: 'Arm', parent: null, mesh: 'Cylinder', material: 'Blue', matrix: translation(1, 0, 0),
+      keyframes: [{ frame: 5, matrix: translation(1, 0, 0) }, { frame: 15, matrix: translation(1, 1, 0) }, { frame: 25, matrix: translation(1, 0, 0) }] },
+  ],
+});
+
+const key = (page: Page, name: string, frame: number) => page.locator(`[data-testid=dopesheet-key][data-name="${name}"][data-frame="${frame}"]`);
+const frames = async (page: Page, name: string) =>
+  (await page.locator(`[data-testid=dopesheet-key][data-name="${name}"]`).evaluateAll((els) => els.map((e) => Number(e.getAttribute('data-frame'))))).sort((a, b) => a - b);
+const selected = async (page: Page) =>
+  (await page.locator('[data-testid=dopesheet-key][aria-selected=true]').evaluateAll((els) => els.map((e) => `${e.getAttribute('data-name')}@${e.getAttribute('data-frame')}`))).sort();
+async function center(page: Page, name: string, frame: number) {
+  const b = (await key(page, name, frame).boundingBox())!;
+  return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
+}
+/** Pixels per frame on the dope sheet's axis, from two keys' positions. */
+async function pxPerFrame(page: Page) {
+  return ((await center(page, 'Box', 20)).x - (await center(page, 'Box', 0)).x) / 20;
+}
+
+test.beforeEach(async ({ page }) => {
+  await openScene(page, scene);
+  await page.keyboard.press('u');
+  await expect(page.getByTestId('dopesheet')).toBeVisible();
+  await expect(page.getByTestId('dopesheet-toggle')).toHaveAttribute('aria-pressed', 'true');
+  await expect(key(page, 'Arm', 25)).toBeVisible();
+});
+
+test('rows in outliner order, every key a marker; the toggle and u close it', async ({ page }) => {
+  await expect(page.getByTestId('dopesheet-row')).toHaveCount(3);
+  expect(await page.getByTestId('dopesheet-row').evaluateAll((els) => els.map((e) => e.getAttribute('data-name')))).toEqual(['Box', 'Ball', 'Arm']);
+  expect(await frames(page, 'Box')).toEqual([0, 10, 20]);
+  expect(await frames(page, 'Ball')).toEqual([0]);
+  expect(await frames(page, 'Arm')).toEqual([5, 15, 25]);
+  await page.getByTestId('dopesheet-toggle').click();
+  await expect(page.getByTestId('dopesheet')).toBeHidden();
+  await expect(page.getByTestId('dopesheet-toggle')).toHaveAttribute('aria-pressed', 'false');
+  await page.keyboard.press('u');
+  await expect(page.getByTestId('dopesheet')).toBeVisible();
+});
+
+test('click, Shift+click, box (Shift adds), Ctrl+A and Escape select keys; the strip shows them', async ({ page }) => {
+  await key(page, 'Box', 10).click();
+  expect(await selected(page)).toEqual(['Box@10']);
+  await key(page, 'Arm', 15).click({ modifiers: ['Shift'] });
+  expect(await selected(page)).toEqual(['Arm@15', 'Box@10']);
+  await key(page, 'Box', 10).click({ modifiers: ['Shift'] });
+  expect(await selected(page)).toEqual(['Arm@15']);
+  await key(page, 'Box', 0).click();
+  expect(await selected(page)).toEqual(['Box@0']);
+  // a box from left of Box@10 to right of Arm@15, across the three rows
+  const a = await center(page, 'Box', 10), b = await center(page, 'Arm', 15);
+  await page.mouse.move(a.x - 12, a.y - 8);
+  await page.mouse.down();
+  await page.mouse.move(b.x, b.y, { steps: 4 });
+  await page.mouse.move(b.x + 12, b.y + 8, { steps: 2 });
+  await page.mouse.up();
+  expect(await selected(page)).toEqual(['Arm@15', 'Box@10']);
+  // Shift adds a box around Box@20
+  const c = await center(page, 'Box', 20);
+  await page.keyboard.down('Shift');
+  await page.mouse.move(c.x - 8, c.y - 8);
+  await page.mouse.down();
+  await page.mouse.move(c.x + 8, c.y + 8, { steps: 3 });
+  await page.mouse.up();
+  await page.keyboard.up('Shift');
+  expect(await selected(page)).toEqual(['Arm@15', 'Box@10', 'Box@20']);
+  await selectObject(page, 'Box');
+  await expect(page.locator('[data-testid=keyframe-marker].selected')).toHaveCount(2);
+  await page.keyboard.press('Control+a');
+  await expect(page.locator('[data-testid=dopesheet-key][aria-selected=true]')).toHaveCount(7);
+  await page.keyboard.press('Escape');
+  await expect(page.locator('[data-testid=dopesheet-key][aria-selected=true]')).toHaveCount(0);
+});
+
+test('dragging moves every selected key by whole frames live, one undo; landing on a key replaces it', async ({ page }) => {
+  await key(page, 'Box', 10).click();
+  await key(page, 'Arm', 15).click({ modifiers: ['Shift'] });
+  const ppf = await pxPerFrame(page);
+  const from = await center(page, 'Box', 10);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(from.x + 2 * ppf, from.y, { steps: 3 });
+  await expect(key(page, 'Box', 12)).toBeVisible(); // live, before release
+  await page.mouse.move(from.x + 3 * ppf, from.y, { steps: 2 });
+  await page.mouse.up();
+  expect(await frames(page, 'Box')).toEqual([0, 13, 20]);
+  expect(await frames(page, 'Arm')).toEqual([5, 18, 25]);
+  expect(await selected(page)).toEqual(['Arm@18', 'Box@13']);
+  await page.keyboard.press('Control+z');
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20]);
+  expect(await frames(page, 'Arm')).toEqual([5, 15, 25]);
+  // Box@10 onto Box@20: it replaces that key and the status line says so
+  await key(page, 'Box', 10).click();
+  const p = await center(page, 'Box', 10);
+  await page.mouse.move(p.x, p.y);
+  await page.mouse.down();
+  await page.mouse.move(p.x + 10 * ppf, p.y, { steps: 5 });
+  await page.mouse.up();
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 20]);
+  await expect(page.getByTestId('status')).toContainText('Replaced 1 key');
+  await page.keyboard.press('Control+z');
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20]);
+});
+
+test('Escape during a drag puts the keys back and records nothing', async ({ page }) => {
+  await key(page, 'Box', 10).click();
+  const ppf = await pxPerFrame(page);
+  const p = await center(page, 'Box', 10);
+  await page.mouse.move(p.x, p.y);
+  await page.mouse.down();
+  await page.mouse.move(p.x + 4 * ppf, p.y, { steps: 4 });
+  await expect(key(page, 'Box', 14)).toBeVisible();
+  await page.keyboard.press('Escape');
+  await page.mouse.up();
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20]);
+  await expect(page.getByTestId('undo')).toBeDisabled();
+});
+
+test('scale about the current frame: the input (Enter) and Ctrl+drag, each undone', async ({ page }) => {
+  await page.keyboard.press('Control+a');
+  const scale = page.getByTestId('dopesheet-scale');
+  await scale.fill('2');
+  await scale.press('Enter');
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 20, 40]);
+  expect(await frames(page, 'Arm')).toEqual([10, 30, 50]);
+  await page.keyboard.press('Escape'); // leaves the field
+  await page.keyboard.press('Control+z');
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20]);
+  // Ctrl+drag Box@20 to 10 with the current frame at 0: every selected key halves
+  await page.keyboard.press('Control+a');
+  const ppf = await pxPerFrame(page);
+  const p = await center(page, 'Box', 20);
+  await page.keyboard.down('Control');
+  await page.mouse.move(p.x, p.y);
+  await page.mouse.down();
+  await page.mouse.move(p.x - 10 * ppf, p.y, { steps: 5 });
+  await page.mouse.up();
+  await page.keyboard.up('Control');
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 5, 10]);
+  expect(await frames(page, 'Arm')).toEqual([3, 8, 13]); // 2.5 -> 3, 7.5 -> 8, 12.5 -> 13
+  await page.keyboard.press('Control+z');
+  await expect.poll(() => frames(page, 'Arm')).toEqual([5, 15, 25]);
+});
+
+test('Delete removes the selected keys; an object keeps its last key and says so', async ({ page }) => {
+  await key(page, 'Box', 10).click();
+  await key(page, 'Ball', 0).click({ modifiers: ['Shift'] });
+  await page.keyboard.press('Delete');
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 20]);
+  expect(await frames(page, 'Ball')).toEqual([0]);
+  await expect(page.getByTestId('status')).toContainText('Ball kept its last key');
+  await page.keyboard.press('Control+z');
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20]);
+});
+
+test('Ctrl+C / Ctrl+V copy keys through the system clipboard and paste at the current frame; bad text changes nothing', async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await key(page, 'Box', 10).click();
+  await key(page, 'Box', 20).click({ modifiers: ['Shift'] });
+  await page.keyboard.press('Control+c');
+  await expect(page.getByTestId('status')).toContainText('Copied 2 keys');
+  const text = await page.evaluate(() => navigator.clipboard.readText());
+  expect(JSON.parse(text)).toMatchObject({ format: 'inbetween-keys', version: 1, keys: [{ object: 'Box', frame: 0 }, { object: 'Box', frame: 10 }] });
+  await page.keyboard.press('End'); // frame 30
+  await page.keyboard.press('Control+v');
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20, 30, 40]);
+  await page.keyboard.press('Control+z');
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20]);
+  // one object's keys go onto the selected object
+  await selectObject(page, 'Ball');
+  await page.keyboard.press('Control+v');
+  await expect.poll(() => frames(page, 'Ball')).toEqual([0, 30, 40]);
+  await page.keyboard.press('Control+z');
+  await expect.poll(() => frames(page, 'Ball')).toEqual([0]);
+  await page.evaluate(() => navigator.clipboard.writeText('hello, not keys'));
+  await page.keyboard.press('Control+v');
+  await expect(page.getByTestId('status')).toContainText('does not hold Inbetween keys');
+  expect(await frames(page, 'Ball')).toEqual([0]);
+  expect(await frames(page, 'Box')).toEqual([0, 10, 20]);
+});
+
+test('play range, loop mode and speed: undoable, saved as version 2, played under page.clock', async ({ page }) => {
+  await page.clock.install();
+  await openScene(page, scene);
+  await page.keyboard.press('u');
+  const start = page.getByTestId('range-start'), end = page.getByTestId('range-end');
+  await start.fill('10');
+  await start.press('Enter');
+  await end.fill('14');
+  await end.press('Enter');
+  await page.getByTestId('loop-mode').selectOption('ping-pong');
+  const speed = page.getByTestId('speed');
+  await speed.fill('2');
+  await speed.press('Enter');
+  await speed.press('Escape');
+  const download = page.waitForEvent('download');
+  await page.getByTestId('save').click();
+  const saved = JSON.parse(await (await (await download).createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8')));
+  expect(saved.version).toBe(2);
+  expect(saved.timeline).toMatchObject({ loop: 'ping-pong', speed: 2, playRange: [10, 14] });
+  // Home goes to the range's start; play at 2x ping-pongs 10..14..10
+  await page.keyboard.press('Home');
+  await expect(page.getByTestId('current-frame')).toHaveText('10');
+  await page.keyboard.press('\\');
+  const seen: string[] = [];
+  for (let k = 0; k < 8; k++) {
+    await page.clock.runFor(1000 / 48);
+    await expect.poll(async () => (seen.length === 0 || (await page.getByTestId('current-frame').textContent()) !== seen.at(-1))).toBe(true);
+    seen.push((await page.getByTestId('current-frame').textContent())!);
+  }
+  expect(seen).toEqual(['11', '12', '13', '14', '13', '12', '11', '10']);
+  await page.keyboard.press('\\');
+  // undo speed, loop, end, start
+  for (let k = 0; k < 4; k++) await page.keyboard.press('Control+z');
+  await expect(speed).toHaveValue('1');
+  await expect(page.getByTestId('loop-mode')).toHaveValue('loop');
+  await expect(start).toHaveValue('0');
+  await expect(end).toHaveValue('30');
+  // a bad range is refused
+  await start.fill('20');
+  await end.fill('5');
+  await end.press('Enter');
+  await expect(page.getByTestId('status')).toContainText('play range');
+  await expect(end).toHaveAttribute('aria-invalid', 'true');
+});
+
+test('golden: the dope sheet', async ({ page }) => {
+  await key(page, 'Box', 10).click();
+  await key(page, 'Arm', 15).click({ modifiers: ['Shift'] });
+  await expect(page.getByTestId('dopesheet')).toHaveScreenshot('dopesheet.png');
+});
