@@ -133,27 +133,30 @@ test('Escape during a drag puts the keys back and records nothing', async ({ pag
 test('scale about the current frame: the input (Enter) and Ctrl+drag, each undone', async ({ page }) => {
   await page.keyboard.press('Control+a');
   const scale = page.getByTestId('dopesheet-scale');
-  await scale.fill('2');
+  await scale.fill('0.5');
   await scale.press('Enter');
-  await expect.poll(() => frames(page, 'Box')).toEqual([0, 20, 40]);
-  expect(await frames(page, 'Arm')).toEqual([10, 30, 50]);
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 5, 10]);
+  expect(await frames(page, 'Arm')).toEqual([3, 8, 13]); // 2.5 -> 3, 7.5 -> 8, 12.5 -> 13
   await page.keyboard.press('Escape'); // leaves the field
   await page.keyboard.press('Control+z');
   await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20]);
-  // Ctrl+drag Box@20 to 10 with the current frame at 0: every selected key halves
+  // Ctrl+drag Box@20 to 25 with the current frame at 30: every selected key halves its distance to 30
+  await page.keyboard.press('End');
   await page.keyboard.press('Control+a');
   const ppf = await pxPerFrame(page);
   const p = await center(page, 'Box', 20);
   await page.keyboard.down('Control');
   await page.mouse.move(p.x, p.y);
   await page.mouse.down();
-  await page.mouse.move(p.x - 10 * ppf, p.y, { steps: 5 });
+  await page.mouse.move(p.x + 5 * ppf, p.y, { steps: 5 });
   await page.mouse.up();
   await page.keyboard.up('Control');
-  await expect.poll(() => frames(page, 'Box')).toEqual([0, 5, 10]);
-  expect(await frames(page, 'Arm')).toEqual([3, 8, 13]); // 2.5 -> 3, 7.5 -> 8, 12.5 -> 13
+  await expect.poll(() => frames(page, 'Box')).toEqual([15, 20, 25]);
+  expect(await frames(page, 'Arm')).toEqual([18, 23, 28]); // 30 + round(-12.5) = 18, 30 + round(-7.5) = 23, 30 + round(-2.5) = 28
+  expect(await frames(page, 'Ball')).toEqual([15]);
   await page.keyboard.press('Control+z');
   await expect.poll(() => frames(page, 'Arm')).toEqual([5, 15, 25]);
+  expect(await frames(page, 'Box')).toEqual([0, 10, 20]);
 });
 
 test('Delete removes the selected keys; an object keeps its last key and says so', async ({ page }) => {
@@ -175,15 +178,16 @@ test('Ctrl+C / Ctrl+V copy keys through the system clipboard and paste at the cu
   await expect(page.getByTestId('status')).toContainText('Copied 2 keys');
   const text = await page.evaluate(() => navigator.clipboard.readText());
   expect(JSON.parse(text)).toMatchObject({ format: 'inbetween-keys', version: 1, keys: [{ object: 'Box', frame: 0 }, { object: 'Box', frame: 10 }] });
-  await page.keyboard.press('End'); // frame 30
+  for (let k = 0; k < 5; k++) await page.keyboard.press(']'); // frame 5
+  await expect(page.getByTestId('current-frame')).toHaveText('5');
   await page.keyboard.press('Control+v');
-  await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20, 30, 40]);
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 5, 10, 15, 20]);
   await page.keyboard.press('Control+z');
   await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20]);
   // one object's keys go onto the selected object
   await selectObject(page, 'Ball');
   await page.keyboard.press('Control+v');
-  await expect.poll(() => frames(page, 'Ball')).toEqual([0, 30, 40]);
+  await expect.poll(() => frames(page, 'Ball')).toEqual([0, 5, 15]);
   await page.keyboard.press('Control+z');
   await expect.poll(() => frames(page, 'Ball')).toEqual([0]);
   await page.evaluate(() => navigator.clipboard.writeText('hello, not keys'));
@@ -236,6 +240,21 @@ test('play range, loop mode and speed: undoable, saved as version 2, played unde
   await end.press('Enter');
   await expect(page.getByTestId('status')).toContainText('play range');
   await expect(end).toHaveAttribute('aria-invalid', 'true');
+});
+
+test('changing fps offers to keep every key\'s time in seconds (one undo)', async ({ page }) => {
+  const fps = page.getByTestId('fps');
+  await fps.fill('12');
+  await fps.press('Enter');
+  await fps.press('Escape');
+  await page.getByTestId('fps-keep-seconds').click();
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 5, 10]);
+  expect(await frames(page, 'Arm')).toEqual([3, 8, 13]);
+  await expect(page.getByTestId('range-end')).toHaveValue('15');
+  await page.keyboard.press('Control+z');
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20]);
+  await expect(fps).toHaveValue('24');
+  await expect(page.getByTestId('range-end')).toHaveValue('30');
 });
 
 test('golden: the dope sheet', async ({ page }) => {

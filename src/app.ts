@@ -30,7 +30,8 @@ import { poseObject, setFps, setObjectMode, setSceneMode } from './ui/session/ed
 import { PlayClock, clampFrame, stepInBounds } from './ui/session/playback';
 import { playBounds, readPlayback } from './ui/session/playfields';
 import { DopeSheet } from './ui/panels/dopesheet/dopesheet';
-import { copySelection, deleteSelection, pasteText, scaleSelection } from './ui/panels/dopesheet/commands';
+import { copySelection, deleteSelection, pasteText, scaleSelection, setFpsKeepingSeconds } from './ui/panels/dopesheet/commands';
+import { button, el } from './ui/widgets/dom';
 import type { BindingContext } from './ui/input/keys';
 import type { DopeSheetControl } from './ui/actions/host';
 import { isTypingTarget } from './ui/widgets/dom';
@@ -86,6 +87,7 @@ export class Studio implements ActionHost {
   private readonly tickFn = (now: number) => this.tick(now);
   private readonly keySink = (code: string, down: boolean) => void setKey(this.keyState, code, down);
   private flying = false;
+  private fpsOffer: HTMLElement | null = null;
 
   constructor(root: HTMLElement) {
     const act = (a: Action) => runAction(this, a);
@@ -99,7 +101,7 @@ export class Studio implements ActionHost {
       onFile: (f) => void this.files.openFile(f),
       onExample: (url) => void this.files.openUrl(url),
       onMode: (m) => store.commit(store.session && setSceneMode(store.session, m)),
-      onFps: (fps) => store.commit(store.session && setFps(store.session, fps)),
+      onFps: (fps) => this.changeFps(fps),
     });
     this.timeline = new TimelineStrip({ onScrub: (f) => this.goTo(f) });
     this.outliner = new Outliner({ onSelect: (i) => store.select(i) });
@@ -371,6 +373,29 @@ export class Studio implements ActionHost {
   }
 
   // ---- dope sheet ----
+
+  /** Sets the fps and offers to keep every key's time in seconds instead (design.md 3.9). */
+  private changeFps(fps: number): void {
+    const s = this.store.session;
+    if (!s) return;
+    const old = s.scene.timeline.fps;
+    const edit = setFps(s, fps);
+    if (!edit) return;
+    this.store.commit(edit);
+    this.fpsOffer?.remove();
+    const offer = el('div', { class: 'fps-offer', testid: 'fps-offer', attrs: { role: 'group', 'aria-label': 'Keep key times' } }, [
+      el('span', { text: `${old} → ${fps} fps: the keys keep their frames.` }),
+      button('Keep key times in seconds', 'Scale every key (and the range) so its time in seconds stays', () => {
+        offer.remove();
+        if (this.store.history.undoLabel !== edit.label || !this.store.undo()) return;
+        const message = setFpsKeepingSeconds(this.store, fps);
+        if (message) this.status.show(message, 6000);
+      }, { testid: 'fps-keep-seconds' }),
+      button('×', 'Keep the frames', () => offer.remove(), { attrs: { 'aria-label': 'Keep the frames' } }),
+    ]);
+    this.fpsOffer = offer;
+    this.layout.stage.append(offer);
+  }
 
   private dopesheetControl(): DopeSheetControl {
     const panel = this.dopesheetPanel;

@@ -7,7 +7,8 @@
 // a preview writes each affected timeline once (replaceKeys) and is never
 // recorded; pasted text that is not Inbetween keys changes nothing.
 // Cost: O(k log k) per affected object.
-import type { Session } from '../../session/edits';
+import type { Change, Session } from '../../session/edits';
+import { readPlayback } from '../../session/playfields';
 import { keyEdit } from '../../session/edits';
 import { countSelected, deleteKeys, keyChanges, pasteKeys, scaleKeys, type KeyOpResult, type KeySelection, type KeySnapshot } from '../../session/keyops';
 import { clipText, copyKeys, parseClip, pasteTargets } from '../../session/clipboard';
@@ -87,4 +88,29 @@ function describe(s: Session, label: string, r: KeyOpResult): string {
   if (r.merged > 0) parts.push(`${r.merged} key${r.merged === 1 ? '' : 's'} merged (rounded onto one frame).`);
   void s;
   return parts.join(' ');
+}
+
+/**
+ * Changes the fps keeping every key's time in seconds: one edit of the fps,
+ * every object's keys (frames x newFps / oldFps, rounded) and the timeline's
+ * range and play range scaled the same way.
+ */
+export function setFpsKeepingSeconds(store: SessionStore, fps: number): string | null {
+  const s = store.session!;
+  const old = s.scene.timeline.fps;
+  if (old === fps) return null;
+  const factor = fps / old;
+  const all = new Map<number, Set<number>>();
+  for (let i = 0; i < s.engine.size; i++) all.set(i, new Set(s.engine.timelineOf(i).frames()));
+  const snap = snapshotKeys(s, all);
+  const result = scaleKeys(snap, all, 0, factor);
+  const before = readPlayback(s.scene);
+  const at = (f: number) => Math.round(f * factor);
+  const start = at(before.start), end = Math.max(at(before.end), start + 1);
+  const r = before.playRange;
+  const playRange: [number, number] | null = r ? [Math.max(start, at(r[0])), Math.min(end, Math.max(at(r[1]), at(r[0]) + 1))] : null;
+  const after = { ...before, start, end, playRange: playRange && playRange[0] < playRange[1] ? playRange : null };
+  const changes: Change[] = [{ kind: 'fps', before: old, after: fps }, ...keyChanges(snap, result.keys), { kind: 'playback', before, after }];
+  store.commit(keyEdit(s, `${fps} fps, key times kept in seconds`, null, changes));
+  return `${fps} fps: every key keeps its time in seconds (frames x ${Math.round(factor * 1000) / 1000}, rounded).`;
 }

@@ -57,6 +57,7 @@ export class DopeSheet {
   private first = 0;
   private ppf = 8;
   private fitted = false;
+  private fitRange = '';
   private request = 0;
   private tickKey = '';
   private shown = false;
@@ -162,7 +163,7 @@ export class DopeSheet {
     const width = this.trackWidth();
     if (width <= 0) return;
     const p = readPlayback(s.scene);
-    if (!this.fitted) this.fit(p, width);
+    if (!this.fitted || this.fitRange !== `${p.start}:${p.end}`) this.fit(p, width);
     const last = this.first + width / this.ppf;
     this.renderTicks(width, last);
     const [from, to] = p.playRange ?? [p.start, p.end];
@@ -238,6 +239,7 @@ export class DopeSheet {
     this.ppf = Math.max(0.05, width / span);
     this.first = p.start - 1;
     this.fitted = true;
+    this.fitRange = `${p.start}:${p.end}`;
     this.tickKey = '';
   }
 
