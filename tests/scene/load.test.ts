@@ -14,7 +14,7 @@ describe('parseScene', () => {
   it('fills defaults for every optional part', () => {
     const s = load({ format: 'inbetween-scene', version: 1, objects: [{ name: 'A', parent: null, mesh: 'Cube', matrix: tr(1, 2, 3) }] }, 'dir/my walk.json');
     expect(s.name).toBe('my walk');
-    expect(s.timeline).toEqual({ fps: 24, start: 0, end: 100, interpolation: 'polar-slerp' });
+    expect(s.timeline).toEqual({ fps: 24, start: 0, end: 100, interpolation: 'polar-slerp', loop: 'loop', speed: 1, playRange: null });
     expect(s.background).toEqual([0.1, 0.1, 0.12]);
     expect([s.meshes, s.materials, s.cameras, s.lights]).toEqual([[], [], [], []]);
     expect(s.objects[0].material).toBeNull();
@@ -69,6 +69,29 @@ describe('parseScene', () => {
     expect(resolveMesh(s, 'Nope')).toBeNull();
   });
 
+  it('reads version 2: eases onto the keys, loop, speed and play range onto the timeline', () => {
+    const d = base();
+    d.version = 2;
+    Object.assign(d.timeline, { loop: 'once', speed: -2, playRange: [0, 48] });
+    d.objects[0].keyframes[0].ease = 'ease-out';
+    d.objects[0].keyframes[1].ease = [0.1, -1, 0.9, 2];
+    const s = load(d);
+    expect(s.timeline).toEqual({ fps: 24, start: 0, end: 48, interpolation: 'polar-slerp', loop: 'once', speed: -2, playRange: [0, 48] });
+    const t = s.objects[0].timeline;
+    expect([t.easeAt(0), t.easeAt(24)]).toEqual(['ease-out', [0.1, -1, 0.9, 2]]);
+    expect(s.objects[1].timeline.easeAt(0)).toBe('linear');
+    // ease-out at u = 1/2 (exact: 0.68464318742746069574), on the x translation 0 -> 1
+    expect(Math.abs(t.evaluate(new Float64Array(16), 12, 'polar-slerp')[12] - 0.68464318742746069574)).toBeLessThan(1e-12);
+  });
+
+  it('a version 2 file without timing fields reads like version 1', () => {
+    const d = base();
+    d.version = 2;
+    const s = load(d);
+    expect(s.timeline).toEqual(load(base()).timeline);
+    expect(s.objects.every((o) => !o.timeline.eased)).toBe(true);
+  });
+
   it('returns nothing but errors for a bad file', () => {
     const d = base();
     d.objects[0].mesh = 'Nope';
@@ -86,5 +109,29 @@ describe('docs/scene-format.md', () => {
     const r = parseScene(block, 'swing.json');
     expect(r.ok ? r.scene.objects.map((o) => o.name) : r.errors).toEqual(['Floor', 'Pivot', 'Bob']);
     expect(parseScene('{ "format": "inbetween-scene", "version": 1, "objects": [] }', 'min.json').ok).toBe(true);
+  });
+
+  it('its version 2 example loads, with its eases and timing, and re-saves to the same text', async () => {
+    const { readFileSync } = await import('node:fs');
+    const { join } = await import('node:path');
+    const { serializeScene } = await import('../../src/scene');
+    const text = readFileSync(join(import.meta.dirname, '../../docs/scene-format.md'), 'utf8');
+    const block = [...text.matchAll(/```json\n([\s\S]*?)\n```/g)].map((m) => m[1]).find((b) => b.includes('"version": 2')) ?? '';
+    const r = parseScene(block, 'bounce.json');
+    if (!r.ok) throw new Error(JSON.stringify(r.errors));
+    expect(r.scene.timeline).toMatchObject({ loop: 'ping-pong', speed: 1, playRange: [0, 24] });
+    expect(r.scene.objects[0].timeline.keys().map((k) => k.ease)).toEqual(['ease-in', [0.2, 0, 0.3, 1.4], 'hold']);
+    expect(JSON.parse(serializeScene(r.scene))).toMatchObject({ version: 2, timeline: JSON.parse(block).timeline });
+  });
+
+  it('every error line it shows for the timing fields is what the validator says', async () => {
+    const { readFileSync } = await import('node:fs');
+    const { join } = await import('node:path');
+    const { cases } = await import('./badfiles');
+    const text = readFileSync(join(import.meta.dirname, '../../docs/scene-format.md'), 'utf8');
+    const shown = text.split('\n').filter((l) => l.startsWith('bounce.json: ')).map((l) => l.slice('bounce.json: '.length));
+    expect(shown.length).toBeGreaterThanOrEqual(10);
+    const known = new Set(cases.flatMap((c) => c.expect.map((e) => e.slice(e.indexOf(': ') + 2))));
+    for (const line of shown) expect(known, line).toContain(line);
   });
 });
