@@ -26,18 +26,9 @@ export interface PlaybackFields {
 /** The speeds the studio offers (the speed input accepts these magnitudes, either sign). */
 export const SPEED_LIMITS: readonly [number, number] = [0.25, 4];
 
-/** The timing fields as the scene's timeline carries them (scene file version 2). */
-interface TimingFields {
-  start: number;
-  end: number;
-  loop?: LoopMode;
-  speed?: number;
-  playRange?: readonly [number, number] | null;
-}
-
 /** The scene's playback fields, defaults filled in. */
 export function readPlayback(scene: Scene): PlaybackFields {
-  const t = scene.timeline as unknown as TimingFields;
+  const t = scene.timeline;
   const r = t.playRange;
   return { start: t.start, end: t.end, loop: t.loop ?? 'loop', speed: t.speed ?? 1, playRange: r ? [r[0], r[1]] : null };
 }
@@ -50,7 +41,7 @@ export function writePlayback(scene: Scene, engine: Engine, p: PlaybackFields): 
 
 /** Writes playback fields to the scene's timeline only (before an engine exists). */
 export function writeSceneTiming(scene: Scene, p: PlaybackFields): void {
-  const t = scene.timeline as unknown as TimingFields;
+  const t = scene.timeline;
   t.start = p.start;
   t.end = p.end;
   if (p.loop === 'loop') delete t.loop;
