@@ -208,25 +208,25 @@ test('play range, loop mode and speed: undoable, saved as version 2, played unde
   await end.press('Enter');
   await page.getByTestId('loop-mode').selectOption('ping-pong');
   const speed = page.getByTestId('speed');
-  await speed.fill('2');
+  await speed.fill('0.5');
   await speed.press('Enter');
   await speed.press('Escape');
   const download = page.waitForEvent('download');
   await page.getByTestId('save').click();
   const saved = JSON.parse(await (await (await download).createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8')));
   expect(saved.version).toBe(2);
-  expect(saved.timeline).toMatchObject({ loop: 'ping-pong', speed: 2, playRange: [10, 14] });
-  // Home goes to the range's start; play at 2x ping-pongs 10..14..10
+  expect(saved.timeline).toMatchObject({ loop: 'ping-pong', speed: 0.5, playRange: [10, 14] });
+  // Home goes to the range's start; at 0.5x of 24 fps a frame lasts 1000/12 ms: read each in its middle
   await page.keyboard.press('Home');
   await expect(page.getByTestId('current-frame')).toHaveText('10');
   await page.keyboard.press('\\');
+  await page.clock.runFor(1000 / 24);
   const seen: string[] = [];
-  for (let k = 0; k < 8; k++) {
-    await page.clock.runFor(1000 / 48);
-    await expect.poll(async () => (seen.length === 0 || (await page.getByTestId('current-frame').textContent()) !== seen.at(-1))).toBe(true);
+  for (let k = 0; k < 9; k++) {
     seen.push((await page.getByTestId('current-frame').textContent())!);
+    await page.clock.runFor(1000 / 12);
   }
-  expect(seen).toEqual(['11', '12', '13', '14', '13', '12', '11', '10']);
+  expect(seen).toEqual(['10', '11', '12', '13', '14', '13', '12', '11', '10']);
   await page.keyboard.press('\\');
   // undo speed, loop, end, start
   for (let k = 0; k < 4; k++) await page.keyboard.press('Control+z');

@@ -229,7 +229,9 @@ function applySlots(engine: Engine, i: number, slots: readonly KeySlot[], redo: 
   for (const slot of slots) {
     const v = redo ? slot.after : slot.before;
     if (v) keys.set(slot.frame, { frame: slot.frame, matrix: v.matrix, ease: v.ease ?? 'linear' });
-    else if (keys.size > 1) keys.delete(slot.frame);
+  }
+  for (const slot of slots) {
+    if (!(redo ? slot.after : slot.before) && keys.size > 1) keys.delete(slot.frame); // removals after every set
   }
   timeline.replaceKeys(keys.values());
 }

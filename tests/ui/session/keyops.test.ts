@@ -130,6 +130,16 @@ describe('keyChanges and keyEdit', () => {
     expect(Array.from(t0.matrixAt(30)!)).toEqual(m(20));
   });
 
+  it('a key moved to a later frame of a one-key object: the removal waits for the set', () => {
+    const t = new Timeline([k(0)]);
+    const engine = new Engine([{ name: 'A', parent: -1, timeline: t, mode: null }], { start: 0, end: 40, fps: 24, mode: 'polar-slerp' });
+    const one: KeySnapshot = new Map([[0, [k(0)]]]);
+    const edit = keyEdit({ scene: {} as never, engine }, 'move', null, keyChanges(one, moveKeys(one, sel([[0, [0]]]), 15).keys))!;
+    expect(t.frames()).toEqual([15]);
+    applyEdit({ scene: {} as never, engine }, edit, 'undo');
+    expect(t.frames()).toEqual([0]);
+  });
+
   it('no change gives no edit', () => {
     expect(keyChanges(snap, moveKeys(snap, sel([[0, [10]]]), 0).keys)).toEqual([]);
   });
