@@ -198,9 +198,12 @@ test('Ctrl+C / Ctrl+V copy keys through the system clipboard and paste at the cu
 });
 
 test('play range, loop mode and speed: undoable, saved as version 2, played under page.clock', async ({ page }) => {
-  await page.clock.install();
+  await page.clock.install({ time: new Date('2026-01-01T00:00:00Z') });
   await openScene(page, scene);
+  await page.clock.pauseAt(new Date('2026-01-01T01:00:00Z')); // from here time moves only by runFor
   await page.keyboard.press('u');
+  await page.clock.runFor(100);
+  await expect(page.getByTestId('dopesheet')).toBeVisible();
   const start = page.getByTestId('range-start'), end = page.getByTestId('range-end');
   await start.fill('10');
   await start.press('Enter');

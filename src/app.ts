@@ -29,9 +29,8 @@ import { AutosaveView } from './ui/panels/autosave';
 import { poseObject, setFps, setObjectMode, setSceneMode } from './ui/session/edits';
 import { PlayClock, clampFrame, stepInBounds } from './ui/session/playback';
 import { playBounds, readPlayback } from './ui/session/playfields';
-import { DopeSheet } from './ui/panels/dopesheet/dopesheet';
-import { copySelection, deleteSelection, pasteText, scaleSelection, setFpsKeepingSeconds } from './ui/panels/dopesheet/commands';
-import { button, el } from './ui/widgets/dom';
+import type { DopeSheetFeature } from './ui/panels/dopesheet/feature';
+import { button, el, setPressed } from './ui/widgets/dom';
 import type { BindingContext } from './ui/input/keys';
 import type { DopeSheetControl } from './ui/actions/host';
 import { isTypingTarget } from './ui/widgets/dom';
@@ -68,9 +67,12 @@ export class Studio implements ActionHost {
   readonly overlays: OverlayProvider[] = [];
   /** Issue 5's views: ghosts, motion path, compare view, speed plot (src/ui/viz). */
   readonly viz: Viz;
-  /** Issue 9's dope sheet (src/ui/panels/dopesheet). */
-  readonly dopesheetPanel: DopeSheet;
+  /** Issue 9's dope sheet (src/ui/panels/dopesheet), loaded on first use; null until then. */
+  dopesheetFeature: DopeSheetFeature | null = null;
   readonly dopesheet: DopeSheetControl;
+  private readonly dopesheetToggle: HTMLButtonElement;
+  private readonly dock = el('div', { class: 'dock' });
+  private dopesheetLoading: Promise<DopeSheetFeature> | null = null;
   private readonly renderer: Renderer;
   private readonly draw = new DrawList();
   private readonly fly = new FlyKeys();
@@ -112,25 +114,22 @@ export class Studio implements ActionHost {
       onUnkey: () => act('unkey'),
     });
     this.viewBar = new ViewBar(act);
-    this.dopesheetPanel = new DopeSheet({
-      store, goTo: (f) => this.goTo(f), status: (m) => this.status.show(m, 6000),
-      scale: (factor) => this.keysDone(scaleSelection(store, this.dopesheetPanel.selection, factor)),
-    });
+    this.dopesheetToggle = button('Dope sheet', 'Dope sheet: every key of every object (u)', () => this.dopesheet.toggle(), { testid: 'dopesheet-toggle' });
+    setPressed(this.dopesheetToggle, false);
     this.dopesheet = this.dopesheetControl();
     const drop = new DropZone(document.body, (f) => void this.files.openFile(f));
     this.layout = new Layout(root, {
       toolbar: this.toolbar.element, outliner: this.outliner.element, inspector: this.inspector.element,
       viewbar: this.viewBar.element, timeline: this.timeline.element, errors: this.errors.element,
-      status: this.status.element, help: this.help.element, drop: drop.element, dock: this.dopesheetPanel.element,
+      status: this.status.element, help: this.help.element, drop: drop.element, dock: this.dock,
     });
     this.renderer = new Renderer(this.layout.canvas, { onContextRestored: () => this.requestDraw() });
     this.autosaveView = new AutosaveView(() => this.save());
     this.toolbar.fileSlot.append(this.autosaveView.indicator);
     this.layout.stage.append(this.autosaveView.warning);
     const inDopeSheet: ReadonlySet<BindingContext> = new Set(['dopesheet']), nowhere: ReadonlySet<BindingContext> = new Set();
-    attachKeyboard(this.fly, act, () => (this.dopesheetPanel.open ? inDopeSheet : nowhere));
-    this.toolbar.viewSlot.append(this.dopesheetPanel.toggleButton);
-    this.dopesheetPanel.keySelection.subscribe(() => this.refreshSelection());
+    attachKeyboard(this.fly, act, () => (this.dopesheetFeature?.panel.open ? inDopeSheet : nowhere));
+    this.toolbar.viewSlot.append(this.dopesheetToggle);
     this.listenClipboard();
     window.addEventListener('keydown', (e) => {
       if (e.key === 'Escape' && this.help.open) this.help.close();
@@ -243,20 +242,8 @@ export class Studio implements ActionHost {
     this.toolbar.setRange(s.engine.end);
     this.timeline.setRange(s.engine.start, s.engine.end);
     this.clock.retime(readPlayback(s.scene), s.engine.fps);
-    if (change.kind === 'undo' || change.kind === 'redo') this.reselectKeys(change);
-    this.dopesheetPanel.invalidate();
-  }
-
-  /** After an undo or redo of a key edit, the dope sheet selects the keys it brought back. */
-  private reselectKeys(change: SceneChange): void {
-    const keys = change.edit?.changes.filter((c) => c.kind === 'keys');
-    if (!keys || keys.length === 0) return;
-    const sel = new Map<number, Set<number>>();
-    for (const c of keys) {
-      const frames = new Set(c.slots.filter((slot) => (change.kind === 'undo' ? slot.before : slot.after)).map((slot) => slot.frame));
-      if (frames.size > 0) sel.set(c.object, frames);
-    }
-    this.dopesheetPanel.setSelection(sel);
+    if ((change.kind === 'undo' || change.kind === 'redo') && change.edit) this.dopesheetFeature?.reselect(change.edit.changes, change.kind === 'undo');
+    this.dopesheetFeature?.panel.invalidate();
   }
 
   /** A new scene: everything that depends on the scene's structure. */
@@ -275,7 +262,7 @@ export class Studio implements ActionHost {
     this.timeline.setRange(t.start, t.end);
     this.toolbar.setRange(t.end);
     this.outliner.setTitle(scene.name);
-    this.dopesheetPanel.setObjects(scene.objects.map((o) => (o.parent === null ? -1 : engine.indexOf(o.parent))));
+    this.dopesheetFeature?.panel.setObjects(this.parents());
     document.title = `${scene.name} — Inbetween`;
     this.errors.clear();
     this.shownFrame = Number.NaN;
@@ -287,7 +274,7 @@ export class Studio implements ActionHost {
     this.outliner.setSelected(i);
     this.draw.setSelected(i);
     this.refreshSelection();
-    this.dopesheetPanel.invalidate();
+    this.dopesheetFeature?.panel.invalidate();
     this.dirty = true;
   }
 
@@ -334,7 +321,7 @@ export class Studio implements ActionHost {
     const f = Math.round(e.frame);
     this.toolbar.setFrame(f);
     this.timeline.setFrame(f);
-    this.dopesheetPanel.invalidate();
+    this.dopesheetFeature?.panel.invalidate();
     this.refreshKeyState();
     this.keeper?.saver?.viewChanged();
   }
@@ -354,7 +341,7 @@ export class Studio implements ActionHost {
     const s = this.store.session;
     const i = this.store.selected;
     this.timeline.setKeys(s && i >= 0 ? s.engine.timelineOf(i).frames() : []);
-    this.timeline.setSelectedKeys(i >= 0 ? this.dopesheetPanel.selection.get(i) : undefined);
+    this.timeline.setSelectedKeys(i >= 0 ? this.dopesheetFeature?.selection.get(i) : undefined);
     const o = s && i >= 0 ? s.scene.objects[i] : null;
     this.inspector.show(o && s ? {
       name: o.name, mesh: o.mesh ?? '(group)', material: o.material ?? '(default)', parent: o.parent ?? '(none)',
@@ -387,9 +374,10 @@ export class Studio implements ActionHost {
       el('span', { text: `${old} → ${fps} fps: the keys keep their frames.` }),
       button('Keep key times in seconds', 'Scale every key (and the range) so its time in seconds stays', () => {
         offer.remove();
-        if (this.store.history.undoLabel !== edit.label || !this.store.undo()) return;
-        const message = setFpsKeepingSeconds(this.store, fps);
-        if (message) this.status.show(message, 6000);
+        void this.loadDopeSheet().then((d) => {
+          if (this.store.history.undoLabel !== edit.label || !this.store.undo()) return;
+          d.keepSeconds(fps);
+        });
       }, { testid: 'fps-keep-seconds' }),
       button('×', 'Keep the frames', () => offer.remove(), { attrs: { 'aria-label': 'Keep the frames' } }),
     ]);
@@ -398,40 +386,54 @@ export class Studio implements ActionHost {
   }
 
   private dopesheetControl(): DopeSheetControl {
-    const panel = this.dopesheetPanel;
+    const withPanel = (f: (d: DopeSheetFeature) => void) => () => {
+      if (this.dopesheetFeature) f(this.dopesheetFeature);
+    };
     return {
-      toggle: () => panel.toggle(),
-      selectAll: () => panel.selectAll(),
-      escape: () => panel.escape(),
-      deleteSelected: () => {
-        if (this.store.session) this.keysDone(deleteSelection(this.store, panel.selection));
-      },
+      toggle: () => void this.loadDopeSheet().then((d) => {
+        d.panel.toggle();
+        setPressed(this.dopesheetToggle, d.panel.open);
+      }),
+      selectAll: withPanel((d) => d.panel.selectAll()),
+      escape: withPanel((d) => d.panel.escape()),
+      deleteSelected: withPanel((d) => d.deleteSelected()),
     };
   }
 
-  /** Shows a key command's message and selects what it produced. */
-  private keysDone(r: { message: string; result: { selection: Map<number, Set<number>> } | null }): void {
-    this.status.show(r.message, 6000);
-    if (r.result) this.dopesheetPanel.setSelection(r.result.selection);
+  /** Loads the dope sheet's code on first use (it stays out of the first page load). */
+  private loadDopeSheet(): Promise<DopeSheetFeature> {
+    this.dopesheetLoading ??= import('./ui/panels/dopesheet/feature').then(({ DopeSheetFeature }) => {
+      const d = new DopeSheetFeature({
+        store: this.store, goTo: (f) => this.goTo(f), status: (m) => this.status.show(m, 6000),
+        selectionChanged: () => this.refreshSelection(),
+      });
+      this.dock.replaceWith(d.panel.element);
+      if (this.store.session) d.panel.setObjects(this.parents());
+      this.dopesheetFeature = d;
+      return d;
+    });
+    return this.dopesheetLoading;
+  }
+
+  private parents(): number[] {
+    const { scene, engine } = this.store.session!;
+    return scene.objects.map((o) => (o.parent === null ? -1 : engine.indexOf(o.parent)));
   }
 
   /** Ctrl+C / Ctrl+V through the document's copy and paste events (JSON in the system clipboard). */
   private listenClipboard(): void {
-    const active = (e: ClipboardEvent) => this.dopesheetPanel.open && !!this.store.session && !isTypingTarget(e.target) && !this.help.open;
+    const active = (e: ClipboardEvent) => !!this.dopesheetFeature?.panel.open && !!this.store.session && !isTypingTarget(e.target) && !this.help.open;
     document.addEventListener('copy', (e) => {
       if (!active(e)) return;
-      const text = copySelection(this.store.session!, this.dopesheetPanel.selection);
-      if (text === null) return this.status.show('Select keys in the dope sheet to copy them.');
+      const text = this.dopesheetFeature!.copy();
+      if (text === null) return;
       e.clipboardData?.setData('text/plain', text);
       e.preventDefault();
-      const n = [...this.dopesheetPanel.selection.values()].reduce((sum, f) => sum + f.size, 0);
-      this.status.show(`Copied ${n} key${n === 1 ? '' : 's'}.`);
     });
     document.addEventListener('paste', (e) => {
       if (!active(e)) return;
       e.preventDefault();
-      const r = pasteText(this.store, e.clipboardData?.getData('text/plain') ?? '');
-      this.keysDone(r);
+      this.dopesheetFeature!.paste(e.clipboardData?.getData('text/plain') ?? '');
     });
   }
 

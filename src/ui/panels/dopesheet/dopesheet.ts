@@ -9,7 +9,7 @@
 // few hundred in view cost; rendering happens at most once per animation
 // frame (render requests coalesce); names reach the DOM as text only.
 // Cost: a render is O(rows in view x log keys + keys in view).
-import { button, el, setPressed } from '../../widgets/dom';
+import { el } from '../../widgets/dom';
 import { tickFrames, tickSteps } from '../../widgets/ticks';
 import { boxSelect, lowerBound, type KeySelection } from '../../session/keyops';
 import { Emitter } from '../../session/signal';
@@ -38,8 +38,6 @@ export interface DopeSheetHost {
 /** The dope sheet panel. */
 export class DopeSheet {
   readonly element: HTMLElement;
-  /** The `[data-testid=dopesheet-toggle]` button (placed by the studio). */
-  readonly toggleButton: HTMLButtonElement;
   /** After every selection change (payload: the selection). */
   readonly keySelection = new Emitter<KeySelection>();
   readonly playbar: PlayBar;
@@ -63,8 +61,6 @@ export class DopeSheet {
   private shown = false;
 
   constructor(private readonly host: DopeSheetHost) {
-    this.toggleButton = button('Dope sheet', 'Dope sheet: every key of every object (u)', () => this.toggle(), { testid: 'dopesheet-toggle' });
-    setPressed(this.toggleButton, false);
     this.playbar = new PlayBar({
       onRange: (range) => this.editPlayback((p) => ({ ...p, playRange: range }), range ? `play range ${range[0]}–${range[1]}` : 'play the whole timeline'),
       onLoop: (loop) => this.editPlayback((p) => ({ ...p, loop }), `loop mode ${loop}`),
@@ -108,7 +104,6 @@ export class DopeSheet {
   /** Opens or closes the panel. */
   toggle(): void {
     this.element.hidden = this.open;
-    setPressed(this.toggleButton, this.open);
     if (!this.open) this.gestures.cancel();
     this.fitted = false;
     this.invalidate();
