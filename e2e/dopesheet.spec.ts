@@ -202,9 +202,12 @@ test('play range, loop mode and speed: undoable, saved as version 2, played unde
   await openScene(page, scene);
   await page.clock.pauseAt(new Date('2026-01-01T01:00:00Z')); // from here time moves only by runFor
   await page.keyboard.press('u');
-  await page.clock.runFor(100);
   await expect(page.getByTestId('dopesheet')).toBeVisible();
   const start = page.getByTestId('range-start'), end = page.getByTestId('range-end');
+  await expect.poll(async () => {
+    await page.clock.runFor(50); // the panel draws on an animation frame
+    return end.inputValue();
+  }).toBe('30');
   await start.fill('10');
   await start.press('Enter');
   await end.fill('14');
@@ -221,6 +224,7 @@ test('play range, loop mode and speed: undoable, saved as version 2, played unde
   expect(saved.timeline).toMatchObject({ loop: 'ping-pong', speed: 0.5, playRange: [10, 14] });
   // Home goes to the range's start; at 0.5x of 24 fps a frame lasts 1000/12 ms: read each in its middle
   await page.keyboard.press('Home');
+  await page.clock.runFor(50);
   await expect(page.getByTestId('current-frame')).toHaveText('10');
   await page.keyboard.press('\\');
   await page.clock.runFor(1000 / 24);
@@ -233,6 +237,7 @@ test('play range, loop mode and speed: undoable, saved as version 2, played unde
   await page.keyboard.press('\\');
   // undo speed, loop, end, start
   for (let k = 0; k < 4; k++) await page.keyboard.press('Control+z');
+  await page.clock.runFor(100); // the panel redraws on the next animation frame
   await expect(speed).toHaveValue('1');
   await expect(page.getByTestId('loop-mode')).toHaveValue('loop');
   await expect(start).toHaveValue('0');
