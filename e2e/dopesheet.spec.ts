@@ -23,6 +23,7 @@ const frames = async (page: Page, name: string) =>
 const selected = async (page: Page) =>
   (await page.locator('[data-testid=dopesheet-key][aria-selected=true]').evaluateAll((els) => els.map((e) => `${e.getAttribute('data-name')}@${e.getAttribute('data-frame')}`))).sort();
 async function center(page: Page, name: string, frame: number) {
+  await expect(key(page, name, frame)).toBeVisible();
   const b = (await key(page, name, frame).boundingBox())!;
   return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
 }
