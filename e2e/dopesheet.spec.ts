@@ -23,9 +23,10 @@ const frames = async (page: Page, name: string) =>
 const selected = async (page: Page) =>
   (await page.locator('[data-testid=dopesheet-key][aria-selected=true]').evaluateAll((els) => els.map((e) => `${e.getAttribute('data-name')}@${e.getAttribute('data-frame')}`))).sort();
 async function center(page: Page, name: string, frame: number) {
-  await expect(key(page, name, frame)).toBeVisible();
-  const b = (await key(page, name, frame).boundingBox())!;
-  return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
+  // a redraw replaces key elements, so read the box until one is there
+  let b: { x: number; y: number; width: number; height: number } | null = null;
+  await expect.poll(async () => (b = await key(page, name, frame).boundingBox()) !== null).toBe(true);
+  return { x: b!.x + b!.width / 2, y: b!.y + b!.height / 2 };
 }
 /** Pixels per frame on the dope sheet's axis, from two keys' positions. */
 async function pxPerFrame(page: Page) {
