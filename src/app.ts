@@ -12,15 +12,14 @@ import type { Mode } from './anim';
 import { Renderer, createKeyState, setKey } from './render';
 import { runAction } from './ui/actions/actions';
 import type { ActionHost, ViewControl } from './ui/actions/host';
-import { ExportController } from './ui/files/export';
+import { FileFeatures } from './ui/files/filefeatures';
 import { DropZone } from './ui/files/files';
-import { Interchange, isInterchangeFile } from './ui/files/interchange';
-import { NotesView } from './ui/files/notes';
 import { DEFAULT_SCENE, listExamples } from './ui/files/loader';
-import { SceneFiles } from './ui/files/open';
+import type { SceneFiles } from './ui/files/open';
 import { FlyKeys } from './ui/input/fly';
 import { attachKeyboard } from './ui/input/keyboard';
 import type { Action } from './ui/input/keys';
+import { DopeSheetDock } from './ui/panels/dopesheet/dock';
 import { HelpOverlay } from './ui/panels/help';
 import { Inspector } from './ui/panels/inspector/inspector';
 import { Layout } from './ui/panels/layout';
@@ -30,8 +29,8 @@ import { PanelSync } from './ui/panels/sync';
 import { TimelineStrip } from './ui/panels/timeline/timeline';
 import { Toolbar } from './ui/panels/toolbar';
 import { AutosaveView } from './ui/panels/autosave';
-import { poseObject, setFps, setObjectMode, setSceneMode } from './ui/session/edits';
-import { PlayClock, clampFrame, wrapFrame } from './ui/session/playback';
+import { poseObject, setObjectMode, setSceneMode } from './ui/session/edits';
+import { Transport } from './ui/session/playback';
 import { SessionStore, type SceneChange } from './ui/session/store';
 import { WorkKeeper } from './ui/storage/keeper';
 import { CameraRig } from './ui/viewport/camerarig';
@@ -43,7 +42,6 @@ import { ManipulatorTool } from './ui/viewport/manipulator';
 import { buildMeshes } from './ui/viewport/meshes';
 import { ViewBar } from './ui/viewport/viewbar';
 import { ViewportInput } from './ui/viewport/viewport';
-import { button } from './ui/widgets/dom';
 import { Viz } from './ui/viz/viz';
 
 export type { OverlayProvider, OverlayContext, StudioPane } from './ui/viewport/drawlist';
@@ -62,23 +60,22 @@ export class Studio implements ActionHost {
   readonly help = new HelpOverlay();
   readonly rig = new CameraRig();
   readonly tool = new ManipulatorTool();
-  readonly clock = new PlayClock();
-  readonly files: SceneFiles;
+  /** Frames and playback by the scene's loop mode, speed and play range. */
+  readonly transport = new Transport(this.store);
   readonly view: ViewControl = { grid: true, frame: (target) => this.framer.frameView(target) };
-  /** glTF / XML import and .glb export (src/io, loaded on demand). */
-  readonly interchange: Interchange;
-  private readonly notesView = new NotesView();
+  /** Scene files, glTF / XML interchange, notes, pictures and video (src/ui/files). */
+  readonly fileFeatures: FileFeatures;
+  /** Issue 9's dope sheet (its panel loads on first use) and the play range, loop and speed. */
+  readonly dopesheet: DopeSheetDock;
   /** Extra drawing (ghosts, motion paths) contributed to each redrawn frame. */
   readonly overlays: OverlayProvider[] = [];
   /** Issue 5's views: ghosts, motion path, compare view, speed plot (src/ui/viz). */
   readonly viz: Viz;
-  /** Issue 12's pictures and video (src/ui/files/export.ts). */
-  readonly exporter: ExportController;
   private readonly renderer: Renderer;
   private readonly draw = new DrawList();
   private readonly fly = new FlyKeys();
   private readonly keyState = createKeyState();
-  private readonly autosaveView: AutosaveView;
+  private readonly autosaveView = new AutosaveView(() => this.save());
   private readonly panels: PanelSync;
   private keeper: WorkKeeper | null = null;
   private dirty = true;
@@ -100,14 +97,12 @@ export class Studio implements ActionHost {
       if (store.session && store.selected >= 0) store.commit(f(store.selected, v));
     };
     const messages = { error: (l: string | readonly string[]) => this.errors.show(l), status: (m: string, ms?: number) => this.status.show(m, ms) };
-    this.files = new SceneFiles(store, messages);
-    this.interchange = new Interchange(store, messages, this.notesView);
     this.toolbar = new Toolbar({
       onAction: act,
       onFiles: (f) => void this.openFiles(f),
       onExample: (url) => void this.files.openUrl(url),
       onMode: (m) => store.commit(store.session && setSceneMode(store.session, m)),
-      onFps: (fps) => store.commit(store.session && setFps(store.session, fps)),
+      onFps: (fps) => this.dopesheet.changeFps(fps),
     });
     this.timeline = new TimelineStrip({ onScrub: (f) => this.goTo(f) });
     this.outliner = new Outliner({ onSelect: (i) => store.select(i) });
@@ -119,33 +114,27 @@ export class Studio implements ActionHost {
     });
     this.viewBar = new ViewBar(act);
     const drop = new DropZone(document.body, (f) => void this.openFiles(f));
+    this.dopesheet = new DopeSheetDock({ store, goTo: (f) => this.goTo(f), status: (m) => this.status.show(m, 6000), stage: () => this.layout.stage });
+    this.toolbar.viewSlot.append(this.dopesheet.toggleButton);
     this.layout = new Layout(root, {
       toolbar: this.toolbar.element, outliner: this.outliner.element, inspector: this.inspector.element,
       viewbar: this.viewBar.element, timeline: this.timeline.element, errors: this.errors.element,
-      status: this.status.element, help: this.help.element, drop: drop.element,
+      status: this.status.element, help: this.help.element, drop: drop.element, dock: this.dopesheet.element,
     });
     this.renderer = new Renderer(this.layout.canvas, { onContextRestored: () => this.requestDraw() });
-    this.autosaveView = new AutosaveView(() => this.save());
-    this.toolbar.fileSlot.append(this.autosaveView.indicator);
-    this.layout.stage.append(this.autosaveView.warning, this.notesView.element);
-    this.toolbar.fileSlot.append(button('glTF', 'Export the animation as glTF binary (.glb)', () => void this.interchange.exportGlb(), { testid: 'export-gltf', attrs: { 'aria-label': 'Export glTF' } }));
-    store.changed.subscribe((c) => {
-      if (c.kind === 'load') this.notesView.hide();
-    });
-    this.exporter = new ExportController({
-      store, frames: new ExportView(this.renderer, this.rig.matricesFn),
+    this.fileFeatures = new FileFeatures({
+      store, messages, fileSlot: this.toolbar.fileSlot, viewSlot: this.toolbar.viewSlot, stage: this.layout.stage,
+      frames: new ExportView(this.renderer, this.rig.matricesFn), autosave: this.autosaveView,
       viewportSize: () => ({ width: this.layout.canvas.width, height: this.layout.canvas.height }),
-      error: (l) => this.errors.show(l), status: (m) => this.status.show(m, 6000),
     });
-    this.toolbar.viewSlot.after(this.exporter.panel.controls);
-    this.layout.stage.append(this.exporter.panel.progress);
-    attachKeyboard(this.fly, act);
+    attachKeyboard(this.fly, act, () => this.dopesheet.contexts());
     window.addEventListener('keydown', (e) => {
       if (e.key === 'Escape' && this.help.open) this.help.close();
     });
     new ViewportInput(this.layout.canvas, this, this.draw, this.renderer);
     this.framer = new Framer(store, this.rig, this.draw, this.layout.canvas);
     this.panels = new PanelSync(store, this);
+    this.transport.playingChanged.subscribe((on) => this.toolbar.setPlaying(on));
     store.changed.subscribe((c) => this.sceneChanged(c));
     store.selection.subscribe((i) => {
       this.draw.setSelected(i);
@@ -191,33 +180,17 @@ export class Studio implements ActionHost {
     this.framer.panesChanged(was);
   }
 
-  /** Moves to an integer frame (clamped), re-anchoring playback. */
-  goTo(frame: number): void {
-    const s = this.store.session;
-    if (!s) return;
-    const f = clampFrame(frame, s.engine.start, s.engine.end);
-    s.engine.setFrame(f);
-    if (this.clock.playing) this.clock.start(performance.now(), f);
+  /** Scene files (open, load, save). */
+  get files(): SceneFiles {
+    return this.fileFeatures.files;
   }
 
-  /** Steps the frame by delta with wrap-around. */
-  step(delta: number): void {
-    const s = this.store.session;
-    if (s) this.goTo(wrapFrame(Math.round(s.engine.frame), delta, s.engine.start, s.engine.end));
-  }
-
-  /** Stops playback if it runs. */
-  pause(): void {
-    if (this.clock.playing) this.togglePlay();
-  }
-
-  togglePlay(): void {
-    const s = this.store.session;
-    if (!s) return;
-    if (this.clock.playing) this.clock.stop();
-    else this.clock.start(performance.now(), Math.round(s.engine.frame));
-    this.toolbar.setPlaying(this.clock.playing);
-  }
+  // ---- frames and playback (ui/session/playback.ts) ----
+  readonly goTo = (frame: number) => this.transport.goTo(frame);
+  readonly step = (delta: number) => this.transport.step(delta);
+  readonly playBounds = () => this.transport.bounds();
+  readonly pause = () => this.transport.stop();
+  readonly togglePlay = () => this.transport.toggle();
 
   /** Refreshes the tool bar buttons and the manipulator after a tool change. */
   syncTools(): void {
@@ -233,32 +206,27 @@ export class Studio implements ActionHost {
     this.toolbar.chooseFile();
   }
 
-  /** Opens chosen or dropped files: glTF / XML (with their resources) through io, else the first scene .json. */
-  async openFiles(files: readonly File[]): Promise<void> {
-    if (files.some((f) => isInterchangeFile(f.name))) await this.interchange.openFiles(files);
-    else await this.files.openFile(files.find((f) => /\.json$/i.test(f.name)) ?? files[0]);
+  /** Opens chosen or dropped files (glTF / XML through io, else a scene .json). */
+  openFiles(files: readonly File[]): Promise<void> {
+    return this.fileFeatures.openFiles(files);
   }
 
   save(): void {
-    if (this.files.save()) this.autosaveView.saved();
+    void this.fileFeatures.save();
   }
 
   // ---- reacting to the store ----
 
   private sceneChanged(change: SceneChange): void {
-    const s = this.store.session!;
     if (change.kind === 'load') this.installed();
     this.stamp++;
     this.dirty = true;
-    if (this.clock.playing) this.clock.start(performance.now(), Math.round(s.engine.frame));
   }
 
   /** A new scene: everything that depends on the scene's structure. */
   private installed(): void {
     const { scene, engine } = this.store.session!;
     this.tool.cancel();
-    this.clock.stop();
-    this.toolbar.setPlaying(false);
     const meshes = buildMeshes(scene);
     this.renderer.setMeshes(meshes);
     this.draw.setScene(scene, engine);
@@ -277,10 +245,7 @@ export class Studio implements ActionHost {
     const s = this.store.session;
     if (!s) return;
     const e = s.engine;
-    if (this.clock.playing) {
-      const f = this.clock.frameAt(now, e.fps, e.start, e.end);
-      if (f !== e.frame) e.setFrame(f);
-    }
+    this.transport.advance();
     if (this.fly.active() || this.flying) {
       this.flying = this.fly.apply(now, this.keySink);
       if (this.flying) this.rig.keys(this.keyState, dt);

@@ -59,7 +59,7 @@ export interface Playhead {
 }
 
 /** The range playback, stepping and Home / End use: the play range when set, else start..end. */
-export function playBounds(t: TimingFields): [number, number] {
+export function playBounds(t: Pick<TimingFields, 'start' | 'end' | 'playRange'> & Partial<TimingFields>): [number, number] {
   return t.playRange ? [t.playRange[0], t.playRange[1]] : [t.start, t.end];
 }
 

@@ -13,7 +13,7 @@ import { createGpu, deleteGpu, replaceMeshes, type Gpu } from './gpu';
 import { handleMeshes } from './manipulator';
 import { builtinMeshes } from './primitives';
 import { paintPane, PaneScratch, pickPane, type DeviceRect } from './painter';
-import { OffscreenTarget } from './offscreen';
+import type { OffscreenTarget } from './offscreen';
 
 /** What the last `render` did. */
 export interface RenderStats {
@@ -58,11 +58,12 @@ export class Renderer {
   private readonly scratch = new PaneScratch();
   private readonly rect: DeviceRect = { x: 0, y: 0, width: 0, height: 0, scissorX: 0, scissorY: 0, scissorWidth: 0, scissorHeight: 0 };
   private dirty = true;
-  private readonly offscreen = new OffscreenTarget();
+  /** The export target, loaded on first use (loadOffscreen): only exports need it. */
+  private offscreen: OffscreenTarget | null = null;
   private readonly lost = (e: Event) => {
     e.preventDefault();
     this.gpu = null;
-    this.offscreen.forget();
+    this.offscreen?.forget();
   };
   private readonly restored = () => {
     this.gpu = createGpu(this.gl, this.meshes, this.handles);
@@ -154,14 +155,16 @@ export class Renderer {
    * absent). Pane viewports are in the target's pixels (pixel ratio 1); the
    * selection outline is never drawn offscreen (the manipulator, grid and
    * overlays are drawn if the panes carry them, so export panes leave them out).
-   * The canvas keeps its picture. Throws while the context is lost.
+   * The canvas keeps its picture. Throws while the context is lost or before
+   * loadOffscreen() has resolved.
    */
   renderOffscreen(frame: FrameDesc, width: number, height: number, out?: Uint8Array): Uint8Array {
-    const gpu = this.gpu;
+    const gpu = this.gpu, target = this.offscreen;
     if (!gpu) throw new Error('WebGL context lost: nothing can be drawn until it is restored');
+    if (!target) throw new Error('renderOffscreen before loadOffscreen()');
     const pixels = out ?? new Uint8Array(width * height * 4);
     const gl = this.gl, r = this.rect, s = this.scratch;
-    this.offscreen.bind(gl, width, height);
+    target.bind(gl, width, height);
     gl.disable(gl.SCISSOR_TEST);
     const bg = frame.panes.length > 0 ? frame.panes[0].background : null;
     gl.clearColor(bg ? bg[0] : 0, bg ? bg[1] : 0, bg ? bg[2] : 0, 1);
@@ -175,7 +178,14 @@ export class Renderer {
       r.y = r.scissorY = height - Math.round(v.y) - r.height;
       if (r.width > 0 && r.height > 0) paintPane(gl, gpu, s, pane, r, 1, this.canvas, false);
     }
-    return this.offscreen.read(gl, pixels);
+    return target.read(gl, pixels);
+  }
+
+  /** Loads the offscreen target's code (once; exports call it before their first frame). */
+  async loadOffscreen(): Promise<void> {
+    if (this.offscreen) return;
+    const { OffscreenTarget } = await import('./offscreen');
+    this.offscreen ??= new OffscreenTarget();
   }
 
   /**
@@ -209,7 +219,7 @@ export class Renderer {
     this.canvas.removeEventListener('webglcontextlost', this.lost);
     this.canvas.removeEventListener('webglcontextrestored', this.restored);
     if (this.gpu) deleteGpu(this.gl, this.gpu);
-    this.offscreen.dispose(this.gl);
+    this.offscreen?.dispose(this.gl);
     this.gpu = null;
   }
 

@@ -7,7 +7,6 @@
 // the session untouched; a success installs the scene with its canonical
 // text (so the autosave has a base) and lists its notes.
 // Cost: the first use fetches the io chunk; then one import or export.
-import { serializeScene } from '../../scene';
 import type { SessionStore } from '../session/store';
 import { sceneFileName } from '../widgets/format';
 import { downloadBytes } from './files';
@@ -39,6 +38,7 @@ export class Interchange {
       this.messages.error(r.errors);
       return;
     }
+    const { serializeScene } = await import('../../scene/serialize');
     this.store.install(r.scene, r.source, { text: serializeScene(r.scene) });
     this.notes.show(`Imported ${r.source}`, r.notes);
     this.messages.status(`Opened ${r.source}`);

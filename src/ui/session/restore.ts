@@ -12,8 +12,13 @@ import { Timeline } from '../../anim/timeline';
 import { isMode } from '../../anim/mode';
 import { isEase, isLoopMode } from '../../anim';
 import { formatErrors, parseScene, type Scene } from '../../scene';
+
+/** The saver, for a restored copy that must be written out whole (the restore chunk carries it). */
+export { serializeScene } from '../../scene/serialize';
 import type { AutosaveMeta, ObjectRecord, SceneRecord, StateRecord } from './autosave';
 import type { Change, Edit, KeyValue } from './edits';
+import { type PlaybackFields, writeSceneTiming } from './playfields';
+import { playbackProblem } from './playcheck';
 
 /** A session read back, ready to install. */
 export interface RestoredSession {
@@ -66,6 +71,14 @@ export function restoreSession(records: ReadonlyMap<string, unknown>): { ok: tru
 function applySceneRecord(scene: Scene, r: SceneRecord): string | null {
   const t = scene.timeline;
   if (!(r.fps > 0) || !isMode(r.interpolation)) return 'fps or interpolation';
+  if (r.playback !== undefined) {
+    const problem = typeof r.playback === 'object' && r.playback !== null ? playbackProblem(r.playback) : 'expected playback fields';
+    if (problem) return problem;
+    t.fps = r.fps;
+    t.interpolation = r.interpolation;
+    writeSceneTiming(scene, r.playback);
+    return null;
+  }
   if (r.loop !== undefined && !isLoopMode(r.loop)) return `unknown loop mode ${String(r.loop)}`;
   if (r.speed !== undefined && !(Number.isFinite(r.speed) && r.speed !== 0)) return 'speed must be a non-zero number';
   const range = r.playRange;
@@ -127,8 +140,10 @@ function isChange(c: Change, objects: number): boolean {
   const index = (i: number) => Number.isInteger(i) && i >= 0 && i < objects;
   const matrix = (m: readonly number[] | null) => m === null || (Array.isArray(m) && m.length === 16 && m.every(Number.isFinite));
   const key = (k: KeyValue | null) => k === null || (matrix(k.matrix) && (k.ease === undefined || isEase(k.ease)));
+  const playback = (p: PlaybackFields) => typeof p === 'object' && p !== null && playbackProblem(p) === null;
   switch (c?.kind) {
     case 'keys': return index(c.object) && Array.isArray(c.slots) && c.slots.every((s) => Number.isInteger(s.frame) && key(s.before) && key(s.after));
+    case 'playback': return playback(c.before) && playback(c.after);
     case 'pose': return index(c.object) && matrix(c.before) && matrix(c.after);
     case 'object-mode': return index(c.object) && (c.before === null || isMode(c.before)) && (c.after === null || isMode(c.after));
     case 'scene-mode': return isMode(c.before) && isMode(c.after);

@@ -70,10 +70,11 @@ export class WorkKeeper {
         return { kind: 'failed', message: `Could not read the autosave: ${err instanceof Error ? err.message : String(err)}` };
       }
       if (records) {
-        const { restoreSession } = await import('../session/restore'); // only a reload needs it
+        const { restoreSession, serializeScene } = await import('../session/restore'); // only a reload needs it
         const r = restoreSession(records);
         if (!r.ok) return { kind: 'failed', message: `Could not restore the autosave: ${r.message}` };
-        this.install(r.session, records.get('base') as string, from === this.claim.id);
+        const same = from === this.claim.id;
+        this.install(r.session, same ? records.get('base') as string : serializeScene(r.session.scene), same);
         this.dropLegacy();
         const how = this.claim.reason === 'duplicate' ? 'a copy of the session of the tab this one was duplicated from'
           : this.claim.reason === 'reopen' ? 'the work of a closed tab' : 'your autosaved session';
@@ -93,9 +94,9 @@ export class WorkKeeper {
     }
   }
 
-  private install(r: RestoredSession, base: string, same: boolean): void {
-    // The same session continues from its stored records; a copy (a duplicated tab) writes itself out whole.
-    const session = this.store.install(r.scene, r.meta.source, { frame: r.frame, selection: r.selection, text: same ? base : undefined });
+  private install(r: RestoredSession, text: string, same: boolean): void {
+    // The same session continues from its stored records (text: the base); a copy (a duplicated tab) writes itself out whole (text: its canonical text).
+    const session = this.store.install(r.scene, r.meta.source, { frame: r.frame, selection: r.selection, text });
     this.store.history.restore(r.done, r.undone);
     if (same) this.saver?.resume(r.meta.revision, r.edits);
     session.engine.update();
