@@ -6,14 +6,17 @@
 // there is always at least one key (removing the last one is refused);
 // `version` grows on every edit (once per replaceKeys). The keys'
 // decompositions, spline data and eases (keys.ts) are packed once after an
-// edit (on the next evaluation), never per frame. A timeline whose keys are
+// edit (on the next evaluation), never per frame; a key whose matrix is
+// unchanged keeps its decomposition (and, with the same neighbours, its
+// tangents) across an edit (packKeys' memo), so moving keys in time costs
+// no polar decompositions. A timeline whose keys are
 // all linear takes exactly the code path of version 1 (bit-identical output).
 // Cost: set/remove O(n) (array insert plus re-packing the keys); replaceKeys
 // O(n log n); evaluate O(1) for sequential playback through a cached cursor,
 // O(log n) after a seek, then, for an eased key, the bezier solve (a few
 // Newton steps), then one small kernel per mode; no allocation.
 import type { Mode } from './mode';
-import { M, STRIDE, packKeys } from './keys';
+import { M, STRIDE, packKeys, packMemo } from './keys';
 import { KERNELS, OVERSHOOT_KERNELS, type Segment } from './kernels';
 import { type Ease, EASE_BEZIER, EASE_HOLD, EASE_STRIDE, packEases, toEase } from './ease';
 import { bezierEaseAt } from '../math';
@@ -62,6 +65,8 @@ export class Timeline {
   private matrices: Float64Array[] = [];
   private eases: Ease[] = [];
   private data: Float64Array = new Float64Array(0);
+  /** What packKeys keeps of the last packing (lets it reuse decompositions and tangents). */
+  private readonly memo = packMemo();
   /** Packed eases (ease.ts packEases), filled only when some key is eased. */
   private easeData: Float64Array = new Float64Array(0);
   private cursor = 0;
@@ -126,16 +131,19 @@ export class Timeline {
    * Throws RangeError (changing nothing) for no keys or any bad key.
    */
   replaceKeys(keys: Iterable<KeyInput>): void {
-    const list = Array.from(keys, (k) => {
+    const list: Key[] = [];
+    let sorted = true;
+    for (const k of keys) {
       checkKey(k.frame, k.matrix);
-      return { frame: k.frame, matrix: affine(Float64Array.from(k.matrix)), ease: k.ease === undefined ? 'linear' : toEase(k.ease) };
-    });
+      const ease = k.ease === undefined || k.ease === 'linear' ? 'linear' : toEase(k.ease);
+      if (list.length > 0 && list[list.length - 1].frame >= k.frame) sorted = false;
+      list.push({ frame: k.frame, matrix: affine(new Float64Array(k.matrix)), ease });
+    }
     if (list.length === 0) throw new RangeError('a timeline needs at least one keyframe');
-    const order = list.map((_, i) => i).sort((a, b) => list[a].frame - list[b].frame || b - a);
-    const kept = order.filter((i, j) => j === 0 || list[order[j - 1]].frame !== list[i].frame);
-    this.keyFrames = kept.map((i) => list[i].frame);
-    this.matrices = kept.map((i) => list[i].matrix);
-    this.eases = kept.map((i) => list[i].ease);
+    const kept = sorted ? list : dedupe(list);
+    this.keyFrames = kept.map((k) => k.frame);
+    this.matrices = kept.map((k) => k.matrix);
+    this.eases = kept.map((k) => k.ease);
     this.edited();
   }
 
@@ -301,11 +309,17 @@ export class Timeline {
   }
 
   private prepare(): void {
-    this.data = packKeys(this.data, this.keyFrames, this.matrices);
+    this.data = packKeys(this.data, this.keyFrames, this.matrices, this.memo);
     this.anyEase = this.eased;
     if (this.anyEase) this.easeData = packEases(this.easeData, this.eases);
     this.stale = false;
   }
+}
+
+/** Keys sorted by frame; of keys with the same frame the last one given stays. */
+function dedupe(list: Key[]): Key[] {
+  const order = list.map((_, i) => i).sort((a, b) => list[a].frame - list[b].frame || b - a);
+  return order.filter((i, j) => j === 0 || list[order[j - 1]].frame !== list[i].frame).map((i) => list[i]);
 }
 
 /** Throws RangeError unless the frame is an integer and the matrix has 16 numbers. */
