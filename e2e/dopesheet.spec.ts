@@ -2,7 +2,9 @@
 // page: selection gestures, drag move and Ctrl+drag scale (each undone), the
 // scale input, Delete and its refusal, copy / paste through the system
 // clipboard and a bad clipboard, the play range / loop / speed controls
-// (saved in the file as version 2, undone), playback under page.clock, and
+// (saved in the file as version 2, undone), [ / ] and Home / End inside the
+// play range, playback under page.clock, an ease preset for the selected
+// keys, and
 // a golden screenshot.
 import type { Page } from '@playwright/test';
 import { expect, openScene, selectObject, test, testScene, translation } from './fixtures';
@@ -224,7 +226,17 @@ test('play range, loop mode and speed: undoable, saved as version 2, played unde
   const saved = JSON.parse(await (await (await download).createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8')));
   expect(saved.version).toBe(2);
   expect(saved.timeline).toMatchObject({ loop: 'ping-pong', speed: 0.5, playRange: [10, 14] });
-  // Home goes to the range's start; at 0.5x of 24 fps a frame lasts 1000/12 ms: read each in its middle
+  // End / Home go to the range's ends, ] and [ wrap inside it
+  await page.keyboard.press('End');
+  await page.clock.runFor(50);
+  await expect(page.getByTestId('current-frame')).toHaveText('14');
+  await page.keyboard.press(']');
+  await page.clock.runFor(50);
+  await expect(page.getByTestId('current-frame')).toHaveText('10');
+  await page.keyboard.press('[');
+  await page.clock.runFor(50);
+  await expect(page.getByTestId('current-frame')).toHaveText('14');
+  // at 0.5x of 24 fps a frame lasts 1000/12 ms: read each in its middle
   await page.keyboard.press('Home');
   await page.clock.runFor(50);
   await expect(page.getByTestId('current-frame')).toHaveText('10');
@@ -250,6 +262,26 @@ test('play range, loop mode and speed: undoable, saved as version 2, played unde
   await end.press('Enter');
   await expect(page.getByTestId('status')).toContainText('play range');
   await expect(end).toHaveAttribute('aria-invalid', 'true');
+});
+
+test('an ease preset applies to the selected keys as one undoable edit, saved in the file', async ({ page }) => {
+  const savedKeys = async () => {
+    const download = page.waitForEvent('download');
+    await page.getByTestId('save').click();
+    const text = await (await (await download).createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8'));
+    return (JSON.parse(text).objects as { name: string; keyframes: { frame: number; ease?: unknown }[] }[])
+      .flatMap((o) => o.keyframes.map((k) => `${o.name}@${k.frame}:${String(k.ease ?? 'linear')}`));
+  };
+  await key(page, 'Box', 0).click();
+  await key(page, 'Arm', 15).click({ modifiers: ['Shift'] });
+  await page.getByTestId('dopesheet-ease').selectOption('ease-in-out');
+  await expect(page.getByTestId('status')).toContainText('Ease 2 keys ease-in-out');
+  expect(await savedKeys()).toEqual(['Box@0:ease-in-out', 'Box@10:linear', 'Box@20:linear', 'Ball@0:linear', 'Arm@5:linear', 'Arm@15:ease-in-out', 'Arm@25:linear']);
+  await page.getByTestId('dopesheet-ease').selectOption('hold');
+  await page.keyboard.press('Control+z');
+  expect(await savedKeys()).toContain('Arm@15:ease-in-out');
+  await page.keyboard.press('Control+z');
+  expect(await savedKeys()).toEqual(['Box@0:linear', 'Box@10:linear', 'Box@20:linear', 'Ball@0:linear', 'Arm@5:linear', 'Arm@15:linear', 'Arm@25:linear']);
 });
 
 test('changing fps offers to keep every key\'s time in seconds (one undo)', async ({ page }) => {

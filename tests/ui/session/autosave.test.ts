@@ -1,7 +1,8 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { parseScene, serializeScene } from '../../../src/scene';
 import { Autosaver, type AutosaveStatus } from '../../../src/ui/session/autosave';
-import { keyPose, poseObject, removeKey, setFps, setObjectMode, setSceneMode } from '../../../src/ui/session/edits';
+import { keyPose, poseObject, removeKey, setFps, setObjectMode, setPlayback, setSceneMode } from '../../../src/ui/session/edits';
+import { readPlayback } from '../../../src/ui/session/playfields';
 import { restoreSession } from '../../../src/ui/session/restore';
 import { SessionStore } from '../../../src/ui/session/store';
 import { MemoryStore } from './fakestore';
@@ -286,5 +287,34 @@ describe('eases and timing fields through the autosave', () => {
     again.undo(); // the key at 10 goes back to T(10), still eased
     expect(s2.engine.timelineOf(0).matrixAt(10)![12]).toBe(10);
     expect(s2.engine.timelineOf(0).easeAt(10)).toEqual([0.1, -0.5, 0.9, 1.5]);
+  });
+});
+
+describe('playback edits through the autosave', () => {
+  it('a play range, loop and speed edit comes back after a reload, with its undo', async () => {
+    const { records, store } = setup();
+    const s = store.session!;
+    const before = readPlayback(s.scene);
+    store.commit(setPlayback(s, before, { ...before, loop: 'once', speed: 0.5, playRange: [3, 9] }, 'play range 3–9'));
+    await vi.advanceTimersByTimeAsync(100);
+    expect(records.sessions.get('tab-1')!.get('scene')).toMatchObject({ playback: { start: 0, end: 20, loop: 'once', speed: 0.5, playRange: [3, 9] } });
+    const { store: again } = reload(records);
+    expect(again.session!.scene.timeline).toMatchObject({ loop: 'once', speed: 0.5, playRange: [3, 9] });
+    expect(again.history.undoLabel).toBe('play range 3–9');
+    again.undo();
+    expect(readPlayback(again.session!.scene)).toEqual({ start: 0, end: 20, loop: 'loop', speed: 1, playRange: null });
+    expect(serializeScene(again.session!.scene)).toContain('"version": 1');
+  });
+
+  it('reads the timing fields of an older build\'s scene record; a damaged playback record names the problem', async () => {
+    const { records } = setup();
+    await vi.advanceTimersByTimeAsync(100);
+    const stored = records.sessions.get('tab-1')!;
+    stored.set('scene', { fps: 24, interpolation: 'polar-slerp', loop: 'ping-pong', speed: 2, playRange: [1, 5] });
+    expect(reload(records).store.session!.scene.timeline).toMatchObject({ loop: 'ping-pong', speed: 2, playRange: [1, 5] });
+    stored.set('scene', { fps: 24, interpolation: 'polar-slerp', playback: { start: 0, end: 20, loop: 'bounce', speed: 1, playRange: null } });
+    const r = restoreSession(stored);
+    expect(r.ok).toBe(false);
+    if (!r.ok) expect(r.message).toBe('the autosave record "scene" is damaged: loop must be one of loop, once, ping-pong');
   });
 });

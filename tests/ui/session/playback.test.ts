@@ -2,7 +2,11 @@
 // time-based frames, loop, once, ping-pong (exactly 0..N..0), negative speed,
 // the play range, and re-anchoring when the fields change mid-play.
 import { describe, expect, it } from 'vitest';
-import { clampFrame, PlayClock, stepInBounds } from '../../../src/ui/session/playback';
+import { parseScene } from '../../../src/scene';
+import { setPlayback } from '../../../src/ui/session/edits';
+import { clampFrame, PlayClock, stepInBounds, Transport } from '../../../src/ui/session/playback';
+import { readPlayback } from '../../../src/ui/session/playfields';
+import { SessionStore } from '../../../src/ui/session/store';
 import type { PlaybackFields } from '../../../src/ui/session/playfields';
 
 const fields = (over: Partial<PlaybackFields> = {}): PlaybackFields => ({ start: 0, end: 100, loop: 'loop', speed: 1, playRange: null, ...over });
@@ -103,5 +107,66 @@ describe('PlayClock', () => {
     c.start(fields(), 24, 0);
     c.stop();
     expect(c.playing).toBe(false);
+  });
+});
+
+describe('Transport: the studio plays by the scene\'s loop mode, speed and play range', () => {
+  const T = (x: number) => [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x, 0, 0, 1];
+  function studio(timeline: Record<string, unknown>) {
+    const text = JSON.stringify({
+      format: 'inbetween-scene', version: 2, name: 'T', timeline: { fps: 10, start: 0, end: 20, interpolation: 'polar-slerp', ...timeline },
+      objects: [{ name: 'A', parent: null, mesh: 'Cube', matrix: T(0), keyframes: [{ frame: 0, matrix: T(0) }, { frame: 20, matrix: T(20) }] }],
+    });
+    const r = parseScene(text, 't.json');
+    if (!r.ok) throw new Error(JSON.stringify(r.errors));
+    const store = new SessionStore();
+    const time = { now: 0 };
+    const transport = new Transport(store, () => time.now);
+    store.install(r.scene, 't.json', { text });
+    const shown = (ticks: number) => Array.from({ length: ticks }, (_, k) => {
+      time.now = k * 100; // one frame at 10 fps
+      transport.advance();
+      return store.session!.engine.frame;
+    });
+    return { store, transport, time, shown };
+  }
+
+  it('ping-pong inside the play range runs exactly 4..8..4 from the play range start', () => {
+    const { transport, shown, store } = studio({ loop: 'ping-pong', playRange: [4, 8] });
+    transport.goTo(4);
+    transport.toggle();
+    expect(shown(11)).toEqual([4, 5, 6, 7, 8, 7, 6, 5, 4, 5, 6]);
+    expect(store.session!.engine.frame).toBe(6);
+  });
+
+  it('once stops at the end and says so; Home / End and [ / ] use the play range', () => {
+    const { transport, shown, store } = studio({ loop: 'once', speed: 2, playRange: [2, 9] });
+    const changes: boolean[] = [];
+    transport.playingChanged.subscribe((on) => changes.push(on));
+    transport.goTo(2);
+    transport.toggle();
+    expect(shown(6)).toEqual([2, 4, 6, 8, 9, 9]);
+    expect(transport.playing).toBe(false);
+    expect(changes).toEqual([true, false]);
+    expect(transport.bounds()).toEqual([2, 9]);
+    transport.goTo(9);
+    transport.step(1);
+    expect(store.session!.engine.frame).toBe(2);
+    transport.step(-1);
+    expect(store.session!.engine.frame).toBe(9);
+  });
+
+  it('an edit of the speed mid-play continues from the frame reached', () => {
+    const { transport, store, time } = studio({});
+    transport.toggle();
+    time.now = 500;
+    transport.advance();
+    expect(store.session!.engine.frame).toBe(5);
+    const s = store.session!;
+    const before = readPlayback(s.scene);
+    store.commit(setPlayback(s, before, { ...before, speed: -1 }, 'speed -1x'));
+    time.now = 800;
+    transport.advance();
+    expect(store.session!.engine.frame).toBe(2);
   });
 });

@@ -55,6 +55,7 @@ export class PlayBar {
     this.ease.addEventListener('change', () => {
       const v = this.ease.value as EasePreset | '';
       this.ease.value = '';
+      this.ease.blur(); // the keys (Ctrl+Z, Delete, ...) go back to the page
       if (v) callbacks.onEase(v);
     });
     for (const input of [this.from, this.to]) input.addEventListener('change', () => this.takeRange());
@@ -68,7 +69,7 @@ export class PlayBar {
       label('Range', this.from, el('span', { text: '–' }), this.to),
       label('Loop', this.loop),
       label('Speed', this.speed, el('span', { text: 'x' })),
-      label('Scale keys', this.scale),
+      label('Scale', this.scale),
       label('Ease', this.ease),
     ]);
   }
