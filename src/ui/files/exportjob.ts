@@ -9,7 +9,7 @@ import type { ExportPanel } from './exportpanel';
 /** Draws frames of a fixed copy of a scene offscreen (ui/viewport/exportview.ts's ExportView). */
 export interface ExportFrames {
   /** Copies the scene and fixes the current view's camera at width / height. */
-  begin(scene: Scene, width: number, height: number): void;
+  begin(scene: Scene, width: number, height: number): Promise<void>;
   /** RGBA pixels of `frame`, top row first, written into `out` when given. */
   render(frame: number, out?: Uint8Array): Uint8Array;
   end(): void;

@@ -69,7 +69,7 @@ async function video(ctx: JobContext, name: { current: string }): Promise<void> 
   check(ctx);
   const writer = await VideoWriter.open(format, encoder, fps);
   try {
-    ctx.host.frames.begin(scene, width, height);
+    await ctx.host.frames.begin(scene, width, height);
     const pixels = new Uint8Array(width * height * 4);
     for (let i = 0; i < total; i++) {
       check(ctx);
@@ -93,7 +93,7 @@ async function png(ctx: JobContext, name: { current: string }): Promise<void> {
   name.current = pngFileName(scene.name, frame);
   ctx.panel.begin(`Exporting ${name.current} (${width}×${height})`, 1);
   const { encodePng } = await import('./pictures');
-  ctx.host.frames.begin(scene, width, height);
+  await ctx.host.frames.begin(scene, width, height);
   const blob = await encodePng(ctx.host.frames.render(frame), width, height);
   ctx.panel.setProgress(1, 1);
   check(ctx);
@@ -107,7 +107,7 @@ async function zip(ctx: JobContext, name: { current: string }): Promise<void> {
   name.current = framesZipName(scene.name);
   ctx.panel.begin(`Exporting ${name.current} (${width}×${height})`, total);
   const { encodePng, ZipWriter } = await import('./pictures');
-  ctx.host.frames.begin(scene, width, height);
+  await ctx.host.frames.begin(scene, width, height);
   const out = new ZipWriter();
   const pixels = new Uint8Array(width * height * 4);
   for (let i = 0; i < total; i++) {

@@ -6,7 +6,7 @@
 // current session exactly as it was; the saved text is canonical and cached
 // until the scene changes, so saving twice gives identical bytes for free.
 // Cost: O(file size) per load; O(scene size) for the first save after a change.
-import { formatErrors, parseScene, serializeScene } from '../../scene';
+import { formatErrors, parseScene } from '../../scene';
 import type { InstallOptions, SessionStore } from '../session/store';
 import { sceneFileName } from '../widgets/format';
 import { downloadText } from './files';
@@ -62,19 +62,22 @@ export class SceneFiles {
     return null;
   }
 
-  /** The canonical text of the current scene ('' before the first load). */
-  sceneText(): string {
+  /** The canonical text of the current scene ('' before the first load); the saver loads on first use. */
+  async sceneText(): Promise<string> {
     const s = this.store.session;
-    if (this.text === null && s) this.text = serializeScene(s.scene);
+    if (this.text === null && s) {
+      const { serializeScene } = await import('../../scene/serialize');
+      this.text = serializeScene(s.scene);
+    }
     return this.text ?? '';
   }
 
   /** Downloads the scene as `<name>.json`; false when there is no scene. */
-  save(): boolean {
+  async save(): Promise<boolean> {
     const s = this.store.session;
     if (!s) return false;
     const name = sceneFileName(s.scene.name);
-    downloadText(name, this.sceneText());
+    downloadText(name, await this.sceneText());
     this.messages.status(`Saved ${name}`);
     return true;
   }

@@ -12,8 +12,8 @@
 // Cost: per flush O(records touched since the last one); a load writes the
 // base text once (one string copy).
 import type { Ease, LoopMode, Mode } from '../../anim';
-import { serializeScene } from '../../scene';
 import type { Edit, Session } from './edits';
+import { type PlaybackFields, readPlayback } from './playfields';
 import type { SessionStore } from './store';
 
 /** The record store behind the autosave (an IndexedDB adapter in the page, a fake in tests). */
@@ -64,6 +64,9 @@ export interface ObjectRecord {
 export interface SceneRecord {
   readonly fps: number;
   readonly interpolation: Mode;
+  /** Range, play range, loop and speed. */
+  readonly playback?: PlaybackFields;
+  /** Older builds' timing fields (read on restore when `playback` is absent). */
   readonly loop?: LoopMode;
   readonly speed?: number;
   readonly playRange?: readonly [number, number] | null;
@@ -181,10 +184,9 @@ export class Autosaver {
   }
 
   private loaded(text: string | null): void {
-    const s = this.source.session;
     this.reset = true;
-    // A scene without source text (an import built in code) is stored as its canonical text.
-    this.baseText = text ?? (s ? serializeScene(s.scene) : '');
+    // A scene without source text (built in code) is stored as its canonical text, made at the write (writeOnce).
+    this.baseText = text;
     this.dirtyObjects.clear();
     this.sceneDirty = false;
     this.written = new Set();
@@ -193,11 +195,15 @@ export class Autosaver {
   private touch(edit: Edit): void {
     for (const c of edit.changes) {
       if (c.kind === 'keys' || c.kind === 'object-mode') this.dirtyObjects.add(c.object);
-      else if (c.kind === 'scene-mode' || c.kind === 'fps') this.sceneDirty = true;
+      else if (c.kind === 'scene-mode' || c.kind === 'fps' || c.kind === 'playback') this.sceneDirty = true;
     }
   }
 
   private async writeOnce(): Promise<void> {
+    if (this.reset && this.baseText === null && this.source.session) {
+      const { serializeScene } = await import('../../scene/serialize'); // the saver loads only for a scene without text
+      if (this.baseText === null && this.source.session) this.baseText = serializeScene(this.source.session.scene);
+    }
     const s = this.source.session;
     if (!s) return;
     const taken = { objects: [...this.dirtyObjects], scene: this.sceneDirty, reset: this.reset, base: this.baseText };
@@ -282,7 +288,7 @@ export function objectRecord(s: Session, i: number): ObjectRecord {
 /** The scene-wide fields as a record. */
 export function sceneRecord(s: Session): SceneRecord {
   const t = s.scene.timeline;
-  return { fps: t.fps, interpolation: t.interpolation, loop: t.loop, speed: t.speed, playRange: t.playRange ?? null };
+  return { fps: t.fps, interpolation: t.interpolation, playback: readPlayback(s.scene) };
 }
 
 function poses(s: Session): { object: number; matrix: Float64Array }[] {

@@ -33,8 +33,8 @@ export class ExportView {
   /** `camera` is read once per `begin`. */
   constructor(private readonly renderer: Renderer, private readonly camera: CameraFn) {}
 
-  /** Starts a job: copies `scene`, fixes the camera for width / height. */
-  begin(scene: Scene, width: number, height: number): void {
+  /** Starts a job: copies `scene`, fixes the camera for width / height (and loads the offscreen target's code once). */
+  async begin(scene: Scene, width: number, height: number): Promise<void> {
     const copy = cloneScene(scene);
     this.engine = createEngine(copy);
     this.list = new DrawList();
@@ -42,6 +42,7 @@ export class ExportView {
     this.camera(this.view, this.proj, width / height);
     this.width = width;
     this.height = height;
+    await this.renderer.loadOffscreen();
   }
 
   /** Draws `frame` (any real frame) and returns its RGBA pixels, top row first, in `out` when given. */
