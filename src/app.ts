@@ -45,6 +45,7 @@ import { ViewBar } from './ui/viewport/viewbar';
 import { ViewportInput } from './ui/viewport/viewport';
 import { button } from './ui/widgets/dom';
 import { Viz } from './ui/viz/viz';
+import { GraphDock } from './ui/panels/graph/dock';
 
 export type { OverlayProvider, OverlayContext, StudioPane } from './ui/viewport/drawlist';
 
@@ -72,6 +73,8 @@ export class Studio implements ActionHost {
   readonly overlays: OverlayProvider[] = [];
   /** Issue 5's views: ghosts, motion path, compare view, speed plot (src/ui/viz). */
   readonly viz: Viz;
+  /** Issue 10's graph editor (src/ui/panels/graph, loaded on first toggle). */
+  readonly graph: GraphDock;
   /** Issue 12's pictures and video (src/ui/files/export.ts). */
   readonly exporter: ExportController;
   private readonly renderer: Renderer;
@@ -153,6 +156,7 @@ export class Studio implements ActionHost {
     });
     this.syncTools();
     this.viz = new Viz(this);
+    this.graph = new GraphDock(this);
   }
 
   /** Opens the start scene (`?scene=`, else this tab's autosave, else the default example) and starts the loop. */

@@ -15,7 +15,8 @@
 // Cost: O(samples × (evaluation + one polar decomposition + one 3x3 eigen
 // solve)); buffers grow to fit and are reused (allocation only on growth).
 import { decomposeTransform, symmetricEigen3 } from '../math';
-import { applyEase, type Ease } from './ease';
+import type { Ease } from './ease';
+import { applyEase } from './easeshape';
 import type { Mode } from './mode';
 import { turnAngle } from './motion';
 

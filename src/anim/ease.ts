@@ -9,9 +9,10 @@
 // Packed eases (packEases): EASE_STRIDE numbers per key, the kind then, for
 // a bezier, the prepared curve (math/bezier.ts: coefficients and the guess
 // table), so that evaluation is a table lookup and about one Newton step.
-// Cost: checks O(1); packing O(keys) (17 solves per bezier key); applyEase
-// a few Newton steps, no allocation.
-import { BEZIER_PREPARED, bezierPrepare, cubicBezier } from '../math';
+// Comparing eases and the eased parameter for drawing live in easeshape.ts
+// (so the studio's first load, which needs neither, leaves them out).
+// Cost: checks O(1); packing O(keys) (17 solves per bezier key).
+import { BEZIER_PREPARED, bezierPrepare } from '../math';
 
 /** The named eases. */
 export type EasePreset = 'linear' | 'hold' | 'ease' | 'ease-in' | 'ease-out' | 'ease-in-out';
@@ -112,12 +113,6 @@ export function toEase(v: Ease): Ease {
   return typeof v === 'string' ? v : (Object.freeze([v[0], v[1], v[2], v[3]]) as EaseCurve);
 }
 
-/** Whether two eases are the same (same preset, or equal numbers). */
-export function sameEase(a: Ease, b: Ease): boolean {
-  if (typeof a === 'string' || typeof b === 'string') return a === b;
-  return a[0] === b[0] && a[1] === b[1] && a[2] === b[2] && a[3] === b[3];
-}
-
 /** The control points of a bezier ease (a CSS preset or a curve), or null for linear and hold. */
 export function easeCurve(e: Ease): EaseCurve | null {
   if (typeof e !== 'string') return e;
@@ -127,16 +122,4 @@ export function easeCurve(e: Ease): EaseCurve | null {
 /** The packed kind of an ease (EASE_LINEAR, EASE_HOLD or EASE_BEZIER). */
 export function easeKind(e: Ease): number {
   return e === 'linear' ? EASE_LINEAR : e === 'hold' ? EASE_HOLD : EASE_BEZIER;
-}
-
-/**
- * The eased parameter for u in [0, 1] (the graph editor's timing curve):
- * u for linear, 0 before the segment's end for hold (1 at u = 1), the
- * bezier's y otherwise (which may leave [0, 1]: overshoot).
- */
-export function applyEase(e: Ease, u: number): number {
-  if (e === 'linear') return u;
-  if (e === 'hold') return u >= 1 ? 1 : 0;
-  const c = typeof e === 'string' ? CSS_EASES[e] : e;
-  return cubicBezier(c[0], c[1], c[2], c[3], u);
 }

@@ -62,6 +62,7 @@ const viewActions = {
   'motion-path': (h) => h.viz.toggle('motion-path'),
   'compare': (h) => h.viz.toggle('compare'),
   'speed': (h) => h.viz.toggle('speed'),
+  'graph': (h) => h.graph.toggle(),
 } satisfies Partial<Record<Action, Handler>>;
 
 const fileActions = {

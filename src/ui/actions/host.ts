@@ -30,6 +30,8 @@ export interface ActionHost extends FrameControl {
   readonly help: { readonly open: boolean; toggle(): void };
   readonly timeline: { readonly pinned: boolean; setPinned(pinned: boolean): void };
   readonly viz: { toggle(feature: VizFeature): void };
+  /** The graph editor (panels/graph/dock.ts). */
+  readonly graph: { toggle(): void };
   readonly view: ViewControl;
   /** Refreshes the tool buttons and the manipulator after a tool change. */
   syncTools(): void;

@@ -16,7 +16,7 @@ export type Action =
   | 'translate' | 'rotate' | 'scale' | 'parent-space'
   | 'next-camera' | 'prev-camera' | 'orbit' | 'fly' | 'frame-selected' | 'frame-all'
   | 'open' | 'save' | 'undo' | 'redo' | 'help'
-  | 'ghosts' | 'motion-path' | 'compare' | 'speed';
+  | 'ghosts' | 'motion-path' | 'compare' | 'speed' | 'graph';
 
 /** One row of the table: the keys (event.key values) that trigger an action. */
 export interface Binding {
@@ -67,6 +67,7 @@ export const BINDINGS: readonly Binding[] = [
   { action: 'motion-path', keys: ['j'], label: 'j', help: 'motion path of the selected object' },
   { action: 'compare', keys: ['c'], label: 'c', help: 'compare view: one pane per interpolation mode' },
   { action: 'speed', keys: ['k'], label: 'k', help: 'speed plot of the selected object' },
+  { action: 'graph', keys: ['b'], label: 'b', help: 'graph editor: curves and eases' },
   { action: 'help', keys: ['?'], label: '?', help: 'show / hide this help' },
 ];
 
