@@ -111,17 +111,17 @@ export function handlePoint(e: Ease, which: 1 | 2, f0: number, f1: number): { fr
 
 function clampRound(v: number, [lo, hi]: readonly [number, number]): number {
   const r = Math.round(Math.min(hi, Math.max(lo, v)) / HANDLE_STEP) * HANDLE_STEP;
-  return Math.min(hi, Math.max(lo, Number(r.toFixed(3))));
+  return Math.min(hi, Math.max(lo, Number(r.toFixed(3)))) + 0; // + 0: no -0 in files
 }
 
 /**
  * The curve made by dragging handle `which` of the segment [f0, f1] (whose
  * key has ease `e`) to (frame, value): x = (frame - f0)/(f1 - f0) clamped to
  * [0, 1], y = value clamped to [-1, 2], both rounded to HANDLE_STEP; the
- * other handle stays.
+ * other handle stays (rounded too, so a linear key's 1/3 becomes 0.333).
  */
 export function dragHandle(e: Ease, which: 1 | 2, f0: number, f1: number, frame: number, value: number): EaseCurve {
-  const c = handleCurve(e);
+  const c = handleCurve(e).map((v, i) => clampRound(v, i % 2 === 0 ? EASE_X_RANGE : EASE_Y_RANGE));
   const x = clampRound((frame - f0) / (f1 - f0), EASE_X_RANGE);
   const y = clampRound(value, EASE_Y_RANGE);
   return which === 1 ? [x, y, c[2], c[3]] : [c[0], c[1], x, y];

@@ -76,7 +76,9 @@ describe('handles', () => {
   it('a drag sets that handle from the frame and value, keeping the other', () => {
     expect(dragHandle('ease-in-out', 1, 10, 30, 15, 0.25)).toEqual([0.25, 0.25, 0.58, 1]);
     expect(dragHandle('ease-in-out', 2, 10, 30, 20, 0.75)).toEqual([0.42, 0, 0.5, 0.75]);
-    expect(dragHandle('linear', 2, 0, 3, 1, 0.1234)).toEqual([1 / 3, 1 / 3, 0.333, 0.123]);
+    expect(dragHandle('linear', 2, 0, 3, 1, 0.1234)).toEqual([0.333, 0.333, 0.333, 0.123]);
+    expect(dragHandle('hold', 1, 0, 10, 5, -0.0001)).toEqual([0.5, 0, 0.667, 0]);
+    expect(Object.is(dragHandle('hold', 1, 0, 10, 5, -0.0001)[1], 0)).toBe(true);
   });
 
   it('clamps x to [0, 1] and y to [-1, 2]', () => {
