@@ -61,7 +61,7 @@ export class MotionSource implements WorldSource {
     const source = engine.timelineOf(node);
     this.pose.set(engine.local(node));
     this.previewFrame = frame;
-    const preview = new Timeline(source.frames().map((f) => ({ frame: f, matrix: source.matrixAt(f)! })));
+    const preview = new Timeline(source.keys()); // eases included: the preview times as the keys do
     preview.set(frame, this.pose);
     return preview;
   }

@@ -56,4 +56,19 @@ describe('MotionSource', () => {
     expect(source.previewing).toBe(false);
     expect(pathX(source)[1]).toEqual([5, 1]);
   });
+  it('the preview keeps the keys\' eases (a posed, eased object shows eased timing)', () => {
+    const e = engine();
+    e.timelineOf(1).setEase(0, 'ease-in');
+    e.setFrame(8);
+    e.update();
+    e.setPose(1, tr(8, 0, 0));
+    e.update();
+    const source = new MotionSource();
+    source.check(e, 1);
+    expect(source.previewing).toBe(true);
+    const out = new Float64Array(16);
+    // the segment 0..8 (new key at 8) leaves key 0, still ease-in: x = 8 x ease-in(0.5)
+    source.evaluateWorld(out, 1, 4);
+    expect(out[12]).toBeCloseTo(8 * 0.31535681257253945, 9);
+  });
 });
