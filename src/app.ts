@@ -43,6 +43,7 @@ import { buildMeshes } from './ui/viewport/meshes';
 import { ViewBar } from './ui/viewport/viewbar';
 import { ViewportInput } from './ui/viewport/viewport';
 import { Viz } from './ui/viz/viz';
+import { GraphDock } from './ui/panels/graph/dock';
 
 export type { OverlayProvider, OverlayContext, StudioPane } from './ui/viewport/drawlist';
 
@@ -71,6 +72,8 @@ export class Studio implements ActionHost {
   readonly overlays: OverlayProvider[] = [];
   /** Issue 5's views: ghosts, motion path, compare view, speed plot (src/ui/viz). */
   readonly viz: Viz;
+  /** Issue 10's graph editor (src/ui/panels/graph, loaded on first toggle). */
+  readonly graph: GraphDock;
   private readonly renderer: Renderer;
   private readonly draw = new DrawList();
   private readonly fly = new FlyKeys();
@@ -142,6 +145,8 @@ export class Studio implements ActionHost {
     });
     this.syncTools();
     this.viz = new Viz(this);
+    this.graph = new GraphDock(this);
+    this.dopesheet.keySelection.subscribe(() => this.requestDraw());
   }
 
   /** Opens the start scene (`?scene=`, else this tab's autosave, else the default example) and starts the loop. */
@@ -163,6 +168,11 @@ export class Studio implements ActionHost {
     if (!this.store.session) errors.push(...(await this.files.loadUrl(DEFAULT_SCENE)) ?? []);
     if (errors.length > 0) this.errors.show(errors);
     requestAnimationFrame(this.tickFn);
+  }
+
+  /** The dope sheet's selected keys (object index -> frames), or null: what the graph editor's presets apply to. */
+  selectedKeys(): ReadonlyMap<number, ReadonlySet<number>> | null {
+    return this.dopesheet.selectedKeys();
   }
 
   /** Asks the frame loop to redraw (an overlay or a pane changed). */

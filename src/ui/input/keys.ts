@@ -16,7 +16,7 @@ export type Action =
   | 'translate' | 'rotate' | 'scale' | 'parent-space'
   | 'next-camera' | 'prev-camera' | 'orbit' | 'fly' | 'frame-selected' | 'frame-all'
   | 'open' | 'save' | 'undo' | 'redo' | 'help'
-  | 'ghosts' | 'motion-path' | 'compare' | 'speed'
+  | 'ghosts' | 'motion-path' | 'compare' | 'speed' | 'graph'
   | 'dopesheet' | 'select-all-keys' | 'clear-keys' | 'delete-keys';
 
 /** Where a binding acts: everywhere (no `when`) or only while that panel is open. */
@@ -73,6 +73,7 @@ export const BINDINGS: readonly Binding[] = [
   { action: 'motion-path', keys: ['j'], label: 'j', help: 'motion path of the selected object' },
   { action: 'compare', keys: ['c'], label: 'c', help: 'compare view: one pane per interpolation mode' },
   { action: 'speed', keys: ['k'], label: 'k', help: 'speed plot of the selected object' },
+  { action: 'graph', keys: ['b'], label: 'b', help: 'graph editor: curves and eases' },
   { action: 'dopesheet', keys: ['u'], label: 'u', help: 'dope sheet: every key of every object' },
   { action: 'select-all-keys', keys: ['a'], ctrl: true, shift: false, when: 'dopesheet', label: 'Ctrl+A', help: 'dope sheet: select every key' },
   { action: 'clear-keys', keys: ['Escape'], when: 'dopesheet', label: 'Escape', help: 'dope sheet: cancel the drag, else clear the key selection' },
