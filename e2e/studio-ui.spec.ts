@@ -82,10 +82,13 @@ test('the object\'s own interpolation mode and the fps are undoable edits', asyn
   await expect(own).toHaveValue('step');
 });
 
-test('the outliner nests children under parents', async ({ page }) => {
+test('the outliner nests children under parents (one level deeper, right after the parent)', async ({ page }) => {
   const box = page.locator('[data-testid=object-item][data-name=Box]');
-  await expect(box.locator('[role=group] [data-testid=object-item][data-name=Ball]')).toHaveCount(1);
+  const ball = page.locator('[data-testid=object-item][data-name=Ball]');
   await expect(box).toHaveAttribute('aria-expanded', 'true');
+  await expect(box).toHaveAttribute('aria-level', '1');
+  await expect(ball).toHaveAttribute('aria-level', '2');
+  await expect(page.locator('[data-testid=object-item][data-name=Box] + [data-testid=object-item]')).toHaveAttribute('data-name', 'Ball');
 });
 
 test('clicking a button leaves the keys to the page (Space flies, it does not press Play again)', async ({ page }) => {

@@ -1,16 +1,25 @@
 // Opening and saving scene files for the studio: a chosen or dropped file, a
 // URL (`?scene=`, the examples menu), text from the autosave; and the
 // canonical download. Every load is validated in full before it touches the
-// session.
-// Invariants: a failed load reports `FILE: path: problem` lines and leaves the
-// current session exactly as it was; the saved text is canonical and cached
-// until the scene changes, so saving twice gives identical bytes for free.
-// Cost: O(file size) per load; O(scene size) for the first save after a change.
-import { formatErrors, parseScene, serializeScene } from '../../scene';
+// session. Two paths, one result: loadText parses on the main thread, at once
+// (small scenes, the legacy autosave); file open, drop and URL loads go
+// through loadTextAsync, which sends texts over WORKER_TEXT_CHARS to the
+// parse worker (parser.ts) so a big scene does not freeze the page.
+// Invariants: a failed load reports `FILE: path: problem` lines (the same on
+// both paths) and leaves the current session exactly as it was; when loads
+// overlap, only the latest one started installs (an older one finishing
+// later is dropped); the saved text is canonical and cached until the scene
+// changes, so saving twice gives identical bytes for free.
+// Cost: O(file size) per load (on the worker above the threshold); O(scene
+// size) for the first save after a change.
+import { formatErrors, parseScene, serializeScene, type Scene, type SceneError } from '../../scene';
 import type { InstallOptions, SessionStore } from '../session/store';
 import { sceneFileName } from '../widgets/format';
 import { downloadText } from './files';
 import { baseName, fetchText } from './loader';
+
+/** Texts longer than this (in UTF-16 units, about 1 MB) are parsed on the worker by loadTextAsync. */
+export const WORKER_TEXT_CHARS = 1 << 20;
 
 /** Where the file code reports. */
 export interface FileMessages {
@@ -23,8 +32,10 @@ export interface FileMessages {
 /** Loads into and saves out of a session store. */
 export class SceneFiles {
   private text: string | null = null;
+  private generation = 0;
 
-  constructor(private readonly store: SessionStore, private readonly messages: FileMessages) {
+  /** `workerChars`: texts longer than this go to the worker in loadTextAsync (tests lower it). */
+  constructor(private readonly store: SessionStore, private readonly messages: FileMessages, private readonly workerChars = WORKER_TEXT_CHARS) {
     store.changed.subscribe(() => {
       this.text = null;
     });
@@ -39,7 +50,7 @@ export class SceneFiles {
       this.messages.error(`${file.name}: could not read the file (${err instanceof Error ? err.message : String(err)})`);
       return;
     }
-    this.report(this.loadText(text, file.name), file.name);
+    this.report(await this.loadTextAsync(text, file.name), file.name);
   }
 
   /** Fetches and opens a scene URL. */
@@ -50,14 +61,33 @@ export class SceneFiles {
   /** Fetches and installs a scene URL; returns the error lines, or null on success. */
   async loadUrl(url: string): Promise<string[] | null> {
     const r = await fetchText(url);
-    return r.ok ? this.loadText(r.text, url) : [r.message];
+    return r.ok ? this.loadTextAsync(r.text, url) : [r.message];
   }
 
-  /** Validates and installs scene text; returns the error lines, or null on success. */
+  /** Validates and installs scene text on the main thread, at once; returns the error lines, or null on success. */
   loadText(text: string, source: string, options: InstallOptions = {}): string[] | null {
     const name = baseName(source);
-    const r = parseScene(text, name);
-    if (!r.ok) return formatErrors(name, r.errors);
+    ++this.generation;
+    return this.finish(parseScene(text, name), text, source, options);
+  }
+
+  /**
+   * loadText for texts of any size: above the threshold the text is
+   * parsed on the worker and the page stays responsive; the result and the
+   * messages are loadText's. A load overtaken by a later one installs nothing
+   * and resolves to null.
+   */
+  async loadTextAsync(text: string, source: string, options: InstallOptions = {}): Promise<string[] | null> {
+    if (text.length <= this.workerChars) return this.loadText(text, source, options);
+    const generation = ++this.generation;
+    const { parseSceneText } = await import('./parser'); // only big texts need the worker's client
+    const r = await parseSceneText(text, baseName(source));
+    if (generation !== this.generation) return null;
+    return this.finish(r, text, source, options);
+  }
+
+  private finish(r: { ok: true; scene: Scene } | { ok: false; errors: SceneError[] }, text: string, source: string, options: InstallOptions): string[] | null {
+    if (!r.ok) return formatErrors(baseName(source), r.errors);
     this.store.install(r.scene, source, { ...options, text });
     return null;
   }

@@ -1,11 +1,16 @@
-// The outliner: the scene's objects as a tree (children under their parent),
-// click to select. Each row is `[data-testid=object-item]` with `data-name`
-// and `aria-selected`.
-// Invariants: names enter the DOM as text only; exactly the selected row has
-// aria-selected="true" (all others "false"); a parent index that is out of
-// range or forms a cycle puts the object at the root rather than losing it.
-// Cost: setObjects builds one <li> per object (O(n)); setSelected touches two.
+// The outliner: the scene's objects as a tree (children right under their
+// parent, indented, parents first), click to select; virtualized, so only the
+// rows in view exist in the DOM. Each shown row is `[data-testid=object-item]`
+// with `data-name`, `aria-selected` and `aria-level`; the panel carries
+// `data-count` (the number of objects), since the DOM does not hold them all.
+// Invariants: names enter the DOM as text only; the selected object's row,
+// whenever it is shown, has aria-selected="true" and every other shown row
+// "false"; a parent index that is out of range or forms a cycle puts the
+// object at the root rather than losing it; selecting scrolls its row into view.
+// Cost: setObjects is O(n) in arrays (tree order) plus the rows in view;
+// setSelected, scrolling and refreshes touch only the rows in view.
 import { el } from '../widgets/dom';
+import { VirtualList } from '../widgets/virtuallist';
 
 /** One outliner row's data. */
 export interface OutlinerItem {
@@ -21,25 +26,46 @@ export interface OutlinerCallbacks {
   onSelect(index: number): void;
 }
 
+/** Row height in CSS pixels (matches `.tree .row` in studio.css). */
+export const OUTLINER_ROW_HEIGHT = 22;
+
 /** The object tree widget. */
 export class Outliner {
   readonly element: HTMLElement;
-  private readonly tree: HTMLElement;
+  private readonly list: VirtualList;
   private readonly title: HTMLElement;
-  private rows: HTMLElement[] = [];
+  private readonly empty: HTMLElement;
+  private items: readonly OutlinerItem[] = [];
+  /** Object index at each display position, and each object's depth and display position. */
+  private order: Int32Array = new Int32Array(0);
+  private depth: Int32Array = new Int32Array(0);
+  private position: Int32Array = new Int32Array(0);
+  private parents: Uint8Array = new Uint8Array(0);
   private selected = -1;
 
   constructor(private readonly callbacks: OutlinerCallbacks) {
-    this.tree = el('ul', { class: 'tree', attrs: { role: 'tree', 'aria-label': 'Objects' } });
+    this.list = new VirtualList({
+      rowHeight: OUTLINER_ROW_HEIGHT,
+      bodyTag: 'ul',
+      create: () => this.createRow(),
+      render: (row, k) => this.renderRow(row, k),
+    });
+    const tree = this.list.body;
+    tree.classList.add('tree');
+    tree.setAttribute('role', 'tree');
+    tree.setAttribute('aria-label', 'Objects');
+    this.list.element.classList.add('tree-scroll');
     this.title = el('p', { class: 'scene-name', testid: 'scene-name' });
-    this.element = el('nav', { class: 'panel outliner', testid: 'outliner', attrs: { 'aria-label': 'Outliner' } }, [
+    this.empty = el('p', { class: 'empty', text: 'No objects' });
+    this.element = el('nav', { class: 'panel outliner', testid: 'outliner', attrs: { 'aria-label': 'Outliner', 'data-count': '0' } }, [
       el('h2', { text: 'Scene' }),
       this.title,
-      this.tree,
+      this.empty,
+      this.list.element,
     ]);
-    this.tree.addEventListener('click', (e) => this.pick(e.target));
-    this.tree.addEventListener('mousedown', (e) => e.preventDefault()); // a click selects; the keys stay with the page
-    this.tree.addEventListener('keydown', (e) => this.onKey(e));
+    tree.addEventListener('click', (e) => this.pick(e.target));
+    tree.addEventListener('mousedown', (e) => e.preventDefault()); // a click selects; the keys stay with the page
+    tree.addEventListener('keydown', (e) => this.onKey(e));
   }
 
   /** Shows the scene's name above the tree (as text). */
@@ -50,50 +76,53 @@ export class Outliner {
 
   /** Replaces the tree. */
   setObjects(items: readonly OutlinerItem[]): void {
-    this.rows = items.map((item, i) => this.row(item, i));
-    const children = items.map(() => [] as number[]);
-    const roots: number[] = [];
-    items.forEach((item, i) => (isValidParent(items, i) ? children[item.parent].push(i) : roots.push(i)));
-    const attach = (into: HTMLElement, indices: number[]) => {
-      for (const i of indices) {
-        into.appendChild(this.rows[i]);
-        if (children[i].length > 0) {
-          const group = el('ul', { attrs: { role: 'group' } });
-          attach(group, children[i]);
-          this.rows[i].appendChild(group);
-          this.rows[i].setAttribute('aria-expanded', 'true');
-        }
-      }
-    };
-    this.tree.replaceChildren();
-    attach(this.tree, roots);
+    this.items = items;
+    const t = treeOrder(items);
+    this.order = t.order;
+    this.depth = t.depth;
+    this.parents = t.hasChildren;
+    this.position = new Int32Array(items.length);
+    for (let k = 0; k < t.order.length; k++) this.position[t.order[k]] = k;
     this.selected = -1;
-    if (items.length === 0) this.tree.appendChild(el('li', { class: 'empty', text: 'No objects', attrs: { role: 'none' } }));
+    this.element.dataset.count = String(items.length);
+    this.empty.hidden = items.length > 0;
+    this.list.element.scrollTop = 0;
+    this.list.setCount(items.length);
   }
 
-  /** Marks `index` (or nothing, -1) as selected. */
+  /** Marks `index` (or nothing, -1) as selected and scrolls its row into view. */
   setSelected(index: number): void {
-    const old = this.rows[this.selected];
-    if (old) {
-      old.setAttribute('aria-selected', 'false');
-      old.tabIndex = -1;
-    }
-    this.selected = index;
-    const row = this.rows[index];
-    if (!row) return;
-    row.setAttribute('aria-selected', 'true');
-    row.tabIndex = 0;
-    (row.firstElementChild as HTMLElement).scrollIntoView({ block: 'nearest' });
+    const old = this.selected;
+    this.selected = index >= 0 && index < this.items.length ? index : -1;
+    if (old >= 0 && old < this.items.length) this.list.refreshIndex(this.position[old]);
+    if (this.selected < 0) return;
+    const k = this.position[this.selected];
+    this.list.scrollToIndex(k);
+    this.list.refreshIndex(k);
   }
 
-  private row(item: OutlinerItem, index: number): HTMLElement {
-    const label = el('div', { class: 'row' }, [el('span', { class: 'name', text: item.name })]);
-    if (item.hint) label.appendChild(el('span', { class: 'hint', text: item.hint }));
-    const li = el('li', {
-      testid: 'object-item',
-      attrs: { role: 'treeitem', 'data-name': item.name, 'data-index': String(index), 'aria-selected': 'false', tabindex: '-1' },
-    }, [label]);
+  private createRow(): HTMLElement {
+    const li = el('li', { testid: 'object-item', attrs: { role: 'treeitem', tabindex: '-1' } }, [
+      el('div', { class: 'row' }, [el('span', { class: 'name' }), el('span', { class: 'hint' })]),
+    ]);
     return li;
+  }
+
+  private renderRow(li: HTMLElement, k: number): void {
+    const i = this.order[k];
+    const item = this.items[i];
+    const row = li.firstElementChild as HTMLElement;
+    const [name, hint] = row.children as unknown as [HTMLElement, HTMLElement];
+    name.textContent = item.name;
+    hint.textContent = item.hint ?? '';
+    row.style.paddingLeft = `${6 + 14 * this.depth[i]}px`;
+    li.dataset.name = item.name;
+    li.dataset.index = String(i);
+    li.setAttribute('aria-level', String(this.depth[i] + 1));
+    li.setAttribute('aria-selected', i === this.selected ? 'true' : 'false');
+    li.tabIndex = i === this.selected ? 0 : -1;
+    if (this.parents[i]) li.setAttribute('aria-expanded', 'true');
+    else li.removeAttribute('aria-expanded');
   }
 
   private pick(target: EventTarget | null): void {
@@ -109,13 +138,51 @@ export class Outliner {
   }
 }
 
-/** True when following `parent` links from i reaches a root without a cycle. */
-function isValidParent(items: readonly OutlinerItem[], i: number): boolean {
-  const p = items[i].parent;
-  if (p < 0 || p >= items.length || p === i) return false;
-  let steps = 0;
-  for (let j = p; j >= 0 && j < items.length; j = items[j].parent) {
-    if (j === i || ++steps > items.length) return false;
+/** The tree in display order: parents first, each followed by its children (depth-first, index order). */
+export interface TreeOrder {
+  /** Object index at each display position. */
+  order: Int32Array;
+  /** Depth of each object (0 for a root). */
+  depth: Int32Array;
+  /** 1 where an object has children. */
+  hasChildren: Uint8Array;
+}
+
+/**
+ * Lays the items out depth-first without recursion, O(n). An out-of-range or
+ * self parent makes a root; an object whose parent chain never reaches a root
+ * (a cycle) is shown at the root, in index order, with what hangs from it.
+ */
+export function treeOrder(items: readonly OutlinerItem[]): TreeOrder {
+  const n = items.length;
+  const children: number[][] = Array.from({ length: n }, () => []);
+  const starts: number[] = [];
+  for (let i = 0; i < n; i++) {
+    const p = items[i].parent;
+    if (p >= 0 && p < n && p !== i) children[p].push(i);
+    else starts.push(i);
   }
-  return true;
+  const order = new Int32Array(n), depth = new Int32Array(n), hasChildren = new Uint8Array(n);
+  const seen = new Uint8Array(n);
+  let k = 0;
+  const walk = (root: number) => {
+    const stack = [root];
+    depth[root] = 0;
+    seen[root] = 1;
+    while (stack.length > 0) {
+      const i = stack.pop()!;
+      order[k++] = i;
+      const kids = children[i];
+      for (let c = kids.length - 1; c >= 0; c--) {
+        const j = kids[c];
+        if (seen[j]) continue;
+        seen[j] = hasChildren[i] = 1;
+        depth[j] = depth[i] + 1;
+        stack.push(j);
+      }
+    }
+  };
+  for (const r of starts) walk(r);
+  for (let i = 0; i < n; i++) if (!seen[i]) walk(i);
+  return { order, depth, hasChildren };
 }

@@ -1,0 +1,99 @@
+// A parsed scene in a form that crosses a worker boundary cheaply: every
+// key's frame and matrix packed into a few typed arrays (transferred, not
+// copied), the rest as small plain records (structured-cloned). The scene
+// parse worker sends it; the page rebuilds the Scene, timelines in slices.
+// Invariants: fromWire(toWire(s)) holds the same keys (eases included), fields
+// and order as s;
+// toWire never reads a Timeline's internals, only its public API; the typed
+// arrays of a wire are owned by whoever receives them (transfer list).
+// parseReply is the worker's whole job as a pure function (text -> the
+// reply it posts), so the protocol is tested without a worker.
+// Cost: O(keys) both ways; rebuilding runs in slices so the caller can yield.
+import type { Ease } from '../anim/ease';
+import { Timeline } from '../anim/timeline';
+import type { SceneError } from './check';
+import { parseScene } from './load';
+import type { Scene, SceneObject } from './model';
+
+/** An object without its timeline (which travels in the wire's arrays). */
+export type WireObject = Omit<SceneObject, 'timeline'>;
+
+/** A Scene with every timeline packed into typed arrays. */
+export interface SceneWire {
+  readonly scene: Omit<Scene, 'objects'> & { objects: WireObject[] };
+  /** Object i's keys are keyStart[i] .. keyStart[i + 1] - 1. */
+  readonly keyStart: Int32Array;
+  readonly keyFrames: Int32Array;
+  /** 16 numbers per key, column-major. */
+  readonly keyMatrices: Float64Array;
+  /** Every key's ease, or null when every key is linear (the common case costs nothing). */
+  readonly keyEases: Ease[] | null;
+}
+
+/** Packs a scene; `transfer` lists the buffers to hand to postMessage. */
+export function toWire(scene: Scene): { wire: SceneWire; transfer: ArrayBuffer[] } {
+  const n = scene.objects.length;
+  const keyStart = new Int32Array(n + 1);
+  for (let i = 0; i < n; i++) keyStart[i + 1] = keyStart[i] + scene.objects[i].timeline.size;
+  const total = keyStart[n];
+  const keyFrames = new Int32Array(total);
+  const keyMatrices = new Float64Array(16 * total);
+  const objects: WireObject[] = new Array(n);
+  const eased = scene.objects.some((o) => o.timeline.eased);
+  const keyEases: Ease[] | null = eased ? new Array<Ease>(total) : null;
+  for (let i = 0; i < n; i++) {
+    const { timeline, ...rest } = scene.objects[i];
+    objects[i] = rest;
+    let k = keyStart[i];
+    for (const key of timeline.keys()) {
+      keyFrames[k] = key.frame;
+      keyMatrices.set(key.matrix, 16 * k);
+      if (keyEases) keyEases[k] = key.ease;
+      k++;
+    }
+  }
+  const wire: SceneWire = { scene: { ...scene, objects }, keyStart, keyFrames, keyMatrices, keyEases };
+  return { wire, transfer: [keyStart.buffer, keyFrames.buffer, keyMatrices.buffer] as ArrayBuffer[] };
+}
+
+/**
+ * Rebuilds the scene from a wire in slices of `slice` objects, awaiting
+ * `pause()` between slices (to keep the page responsive); each timeline is
+ * evaluated once at `warmFrame` so its key data is packed before playback.
+ */
+export async function fromWire(wire: SceneWire, pause: () => Promise<void>, slice = 500): Promise<Scene> {
+  const { keyStart, keyFrames, keyMatrices, keyEases } = wire;
+  const objects = wire.scene.objects;
+  const out: SceneObject[] = new Array(objects.length);
+  const scratch = new Float64Array(16);
+  const mode = wire.scene.timeline.interpolation;
+  for (let first = 0; first < objects.length; first += slice) {
+    if (first > 0) await pause();
+    const last = Math.min(objects.length, first + slice);
+    for (let i = first; i < last; i++) {
+      const keys = [];
+      for (let k = keyStart[i]; k < keyStart[i + 1]; k++) {
+        keys.push({ frame: keyFrames[k], matrix: keyMatrices.subarray(16 * k, 16 * k + 16), ease: keyEases ? keyEases[k] : undefined });
+      }
+      const timeline = new Timeline(keys);
+      timeline.evaluate(scratch, wire.scene.timeline.start, objects[i].interpolation ?? mode);
+      out[i] = { ...objects[i], timeline };
+    }
+  }
+  return { ...wire.scene, objects: out };
+}
+
+/** What the parse worker posts for a text: the packed scene or the errors, and the buffers to transfer. */
+export function parseReply(text: string, name: string): {
+  reply: { ok: true; wire: SceneWire } | { ok: false; errors: SceneError[] };
+  transfer: ArrayBuffer[];
+} {
+  try {
+    const r = parseScene(text, name);
+    if (!r.ok) return { reply: { ok: false, errors: r.errors }, transfer: [] };
+    const { wire, transfer } = toWire(r.scene);
+    return { reply: { ok: true, wire }, transfer };
+  } catch (err) {
+    return { reply: { ok: false, errors: [{ path: '(root)', message: `could not be read (${err instanceof Error ? err.message : String(err)})` }] }, transfer: [] };
+  }
+}

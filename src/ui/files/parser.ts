@@ -1,0 +1,101 @@
+// Parsing big scene texts without blocking the page: the text goes to a
+// module worker (parse.worker.ts) that validates it with the same parseScene
+// and sends the scene back packed in typed arrays (scene/wire.ts); the
+// timelines are then rebuilt here in slices that yield to the event loop.
+// Small texts, the autosave restore and glTF / XML interchange never come
+// here: they stay on the synchronous main-thread path (open.ts loadText).
+// Invariants: the result is the same Scene (or the same errors) parseScene
+// gives for the text; when no worker can run (no Worker, a worker that fails
+// to start or crashes) the text is parsed here by parseScene, so the outcome
+// never depends on the worker; nothing here touches the session; one worker
+// serves every request (ids match replies).
+// Cost: O(text) on the worker plus O(keys) here in slices of 500 objects.
+import { parseScene, type Scene, type SceneError } from '../../scene';
+import { fromWire, type SceneWire } from '../../scene/wire';
+
+/** A message to the worker. */
+export interface ParseRequest {
+  readonly id: number;
+  readonly text: string;
+  readonly name: string;
+}
+
+/** The worker's answer. */
+export type ParseReply =
+  | { readonly id: number; readonly ok: true; readonly wire: SceneWire }
+  | { readonly id: number; readonly ok: false; readonly errors: SceneError[] };
+
+/** What a parse gives: the scene, or every problem found. */
+export type ParseOutcome = { ok: true; scene: Scene } | { ok: false; errors: SceneError[] };
+
+let worker: Worker | null = null;
+let nextId = 1;
+const waiting = new Map<number, (reply: ParseReply | null) => void>();
+
+/** Parses scene text like parseScene, on the worker when one can run (else here, synchronously). */
+export async function parseSceneText(text: string, name: string): Promise<ParseOutcome> {
+  const reply = await ask(text, name);
+  if (!reply) return parseScene(text, name);
+  return readReply(reply, yieldToPage);
+}
+
+/** The outcome a reply carries; the scene rebuilt in slices, awaiting `pause` between them. */
+export async function readReply(reply: ParseReply, pause: () => Promise<void>): Promise<ParseOutcome> {
+  if (!reply.ok) return { ok: false, errors: reply.errors };
+  return { ok: true, scene: await fromWire(reply.wire, pause) };
+}
+
+/**
+ * Lets input, rendering and other tasks run between slices of work: a new
+ * task through a MessageChannel (not a timer, so a page clock that fakes
+ * timers cannot stall a load).
+ */
+export function yieldToPage(): Promise<void> {
+  return new Promise((done) => {
+    const channel = new MessageChannel();
+    channel.port1.onmessage = () => {
+      channel.port1.close();
+      done();
+    };
+    channel.port2.postMessage(null);
+  });
+}
+
+/** The worker's reply, or null when no worker could answer. */
+function ask(text: string, name: string): Promise<ParseReply | null> {
+  const w = getWorker();
+  if (!w) return Promise.resolve(null);
+  const id = nextId++;
+  return new Promise((done) => {
+    waiting.set(id, done);
+    w.postMessage({ id, text, name } satisfies ParseRequest);
+  });
+}
+
+function getWorker(): Worker | null {
+  if (worker) return worker;
+  if (typeof Worker === 'undefined') return null;
+  try {
+    worker = new Worker(new URL('./parse.worker.ts', import.meta.url), { type: 'module', name: 'scene-parser' });
+  } catch {
+    return null;
+  }
+  worker.onmessage = (e: MessageEvent<ParseReply>) => {
+    const done = waiting.get(e.data.id);
+    waiting.delete(e.data.id);
+    done?.(e.data);
+  };
+  worker.onerror = (e) => {
+    e.preventDefault();
+    drop();
+  };
+  return worker;
+}
+
+/** Forgets a broken worker; its pending requests are parsed on the main thread instead. */
+function drop(): void {
+  worker?.terminate();
+  worker = null;
+  for (const done of waiting.values()) done(null);
+  waiting.clear();
+}

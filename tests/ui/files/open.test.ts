@@ -1,0 +1,89 @@
+// The two load paths give one result: loadText (main thread) and
+// loadTextAsync through the parse worker's protocol (a stand-in Worker that
+// runs the worker's own parseReply and structured-clones the reply, as
+// postMessage does) install identical scenes and report identical lines for
+// every bad file; a failed load leaves the session untouched; an overtaken
+// load installs nothing.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { serializeScene } from '../../../src/scene';
+import { parseReply } from '../../../src/scene/wire';
+import { SceneFiles } from '../../../src/ui/files/open';
+import { SessionStore } from '../../../src/ui/session/store';
+import { F, cases, textOf } from '../../scene/badfiles';
+import { base } from '../../scene/fixtures';
+
+/** Answers like parse.worker.ts: one reply per message, cloned across the boundary. */
+class FakeWorker {
+  static messages = 0;
+  onmessage: ((e: { data: unknown }) => void) | null = null;
+  onerror: ((e: unknown) => void) | null = null;
+  postMessage(m: { id: number; text: string; name: string }): void {
+    FakeWorker.messages++;
+    const r = parseReply(m.text, m.name);
+    const data = structuredClone({ id: m.id, ...r.reply }, { transfer: r.transfer });
+    setTimeout(() => this.onmessage?.({ data }), 0);
+  }
+  terminate(): void {}
+}
+
+const g = globalThis as { Worker?: unknown };
+let saved: unknown;
+beforeAll(() => {
+  saved = g.Worker;
+  g.Worker = FakeWorker;
+});
+afterAll(() => {
+  g.Worker = saved;
+});
+
+const quiet = { error: () => {}, status: () => {} };
+/** A store and its files; `viaWorker` sends every async load to the worker. */
+const files = (viaWorker: boolean) => {
+  const store = new SessionStore();
+  return { store, files: new SceneFiles(store, quiet, viaWorker ? 0 : Number.POSITIVE_INFINITY) };
+};
+
+describe('sync and worker loads', () => {
+  it('install the same scene (serialized byte for byte, keys read back literally)', async () => {
+    const text = JSON.stringify(base());
+    const a = files(false), b = files(true);
+    const before = FakeWorker.messages;
+    expect(a.files.loadText(text, 'scenes/good.json')).toBeNull();
+    expect(await b.files.loadTextAsync(text, 'scenes/good.json')).toBeNull();
+    expect(FakeWorker.messages).toBe(before + 1);
+    expect(b.store.source).toBe('scenes/good.json');
+    expect(serializeScene(b.store.session!.scene)).toBe(serializeScene(a.store.session!.scene));
+    const ta = a.store.session!.scene.objects.map((o) => o.timeline.keys());
+    const tb = b.store.session!.scene.objects.map((o) => o.timeline.keys());
+    expect(tb).toEqual(ta);
+  });
+
+  for (const c of cases) {
+    it(`report the same lines: ${c.name}`, async () => {
+      const text = textOf(c);
+      const a = files(false), b = files(true);
+      a.files.loadText(JSON.stringify(base()), 'first.json');
+      b.files.loadText(JSON.stringify(base()), 'first.json');
+      const kept = serializeScene(b.store.session!.scene);
+      expect(a.files.loadText(text, F)).toEqual(c.expect);
+      expect(await b.files.loadTextAsync(text, F)).toEqual(c.expect);
+      expect(b.store.source).toBe('first.json');
+      expect(serializeScene(b.store.session!.scene)).toBe(kept);
+    });
+  }
+
+  it('drops a load overtaken by a later one', async () => {
+    const b = files(true);
+    const one = { ...base(), name: 'One' }, two = { ...base(), name: 'Two' };
+    const first = b.files.loadTextAsync(JSON.stringify(one), 'one.json');
+    const second = b.files.loadTextAsync(JSON.stringify(two), 'two.json');
+    expect(await first).toBeNull();
+    expect(await second).toBeNull();
+    expect(b.store.session!.scene.name).toBe('Two');
+    // A synchronous load started after an async one wins too.
+    const late = b.files.loadTextAsync(JSON.stringify(one), 'one.json');
+    b.files.loadText(JSON.stringify(two), 'two.json');
+    await late;
+    expect(b.store.session!.scene.name).toBe('Two');
+  });
+});
