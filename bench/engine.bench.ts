@@ -7,9 +7,15 @@
 // overshooting custom curve, in turn) runs in each mode too, against the
 // linear scene in the same rounds: eased ns/object over linear is the cost
 // of easing (the goal: at most 1.2x).
-// Reports ns per object per frame (best of interleaved rounds) and bytes
+// Reports ns per object per frame (best of interleaved rounds, each loop
+// timed in process CPU time after a full GC, so other processes' load and
+// garbage from the previous loop do not land on it), the three.js ratio as
+// the median of the per-round ratios (with its range), the cost per object
+// for 10 to 10,000 keys per timeline (the goal: flat, at most 1.3x), and bytes
 // allocated per frame (V8's sampling heap profiler; the goal is 0).
 import { Session } from 'node:inspector';
+import { setFlagsFromString } from 'node:v8';
+import { runInNewContext } from 'node:vm';
 import * as THREE from 'three';
 import { type Ease, Engine, type EngineNode, MODES, type Mode, Timeline } from '../src/anim';
 import { composeTransform } from '../src/math';
@@ -102,24 +108,68 @@ interface Measure {
 /** A frame loop under test. */
 type Loop = (k: number) => void;
 
-const ROUNDS = 5;
+const ROUNDS = 11;
+
+setFlagsFromString('--expose-gc');
+/** A full collection (V8's gc() from a fresh context, the flag set above). */
+const collect = runInNewContext('gc') as () => void;
+
+/** Process CPU time in ns (user + system): descheduling by other processes does not count. */
+function cpuNs(): number {
+  const u = process.cpuUsage();
+  return (u.user + u.system) * 1000;
+}
+
+/** One timed round of a loop after a GC, ns of CPU. */
+function timeRound(loop: Loop): number {
+  collect();
+  const t0 = cpuNs();
+  for (let k = 0; k < FRAMES; k++) loop(k);
+  return cpuNs() - t0;
+}
 
 /**
  * Times each loop over FRAMES frames, ROUNDS times interleaved (so load from
- * other processes hits all alike) keeping each loop's best round, then
- * measures what each loop allocates per frame.
+ * other processes hits all alike), each round after a GC and in CPU time;
+ * keeps every round (for per-round ratios) and each loop's best, then
+ * measures what each loop allocates per frame. `objects[i]` is loop i's object count.
  */
-function measureAll(loops: Loop[]): Measure[] {
-  const best = loops.map(() => Infinity);
+function measureAll(loops: Loop[], objects: number[] = loops.map(() => OBJECTS), withAllocations = true): (Measure & { rounds: number[] })[] {
+  const rounds = loops.map(() => [] as number[]);
   for (const loop of loops) for (let k = 0; k < FRAMES; k++) loop(k);
-  for (let r = 0; r < ROUNDS; r++) {
-    loops.forEach((loop, i) => {
-      const t0 = process.hrtime.bigint();
-      for (let k = 0; k < FRAMES; k++) loop(k);
-      best[i] = Math.min(best[i], Number(process.hrtime.bigint() - t0));
-    });
-  }
-  return loops.map((loop, i) => ({ nsPerObject: best[i] / (FRAMES * OBJECTS), bytesPerFrame: allocated(loop) }));
+  for (let r = 0; r < ROUNDS; r++) loops.forEach((loop, i) => rounds[i].push(timeRound(loop) / (FRAMES * objects[i])));
+  return loops.map((loop, i) => ({
+    nsPerObject: Math.min(...rounds[i]), rounds: rounds[i], bytesPerFrame: withAllocations ? allocated(loop) : NaN,
+  }));
+}
+
+const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+
+/** Objects and key counts of the flatness rows (20 objects so 10,000 keys each stays small). */
+const FLAT_OBJECTS = 20;
+const FLAT_KEYS = [10, 100, 1000, 10_000];
+
+/** polar-slerp cost per object for each key count in FLAT_KEYS, playing forward like the main loops. */
+function flatness(rand: () => number): Measure[] {
+  const m = new Float64Array(16), s3 = new Float64Array(9), q = new Float64Array(4), t = new Float64Array(3);
+  const engines = FLAT_KEYS.map((keys) => {
+    const nodes: EngineNode[] = Array.from({ length: FLAT_OBJECTS }, (_, i) => ({
+      name: `f${i}`, parent: -1, mode: null,
+      timeline: new Timeline(Array.from({ length: keys }, (_, k) => {
+        const a = rand() * Math.PI;
+        t[0] = rand(); t[1] = rand(); t[2] = rand();
+        q[0] = 0; q[1] = Math.sin(a); q[2] = 0; q[3] = Math.cos(a);
+        s3.fill(0); s3[0] = 0.5 + rand(); s3[4] = 0.5 + rand(); s3[8] = 0.5 + rand();
+        return { frame: k * SPACING, matrix: composeTransform(m, t, q, s3).slice() };
+      })),
+    }));
+    return new Engine(nodes, { start: 0, end: (keys - 1) * SPACING, fps: FPS, mode: 'polar-slerp' });
+  });
+  const loops: Loop[] = engines.map((e, j) => (k) => {
+    e.setFrame((k * 0.37) % ((FLAT_KEYS[j] - 1) * SPACING));
+    e.update();
+  });
+  return measureAll(loops, loops.map(() => FLAT_OBJECTS), false);
 }
 
 /** Calls an inspector method; in-process sessions answer synchronously. */
@@ -199,15 +249,26 @@ export async function run(): Promise<BenchReport> {
   const t = results[2 * MODES.length];
   rows.push({ engine: 'three.js AnimationMixer', mode: 'linear + slerp', 'ns/object': t.nsPerObject, 'bytes/frame': t.bytesPerFrame, 'eased / linear': '' });
   const threeRatio = round(t.nsPerObject / modes['polar-slerp'].nsPerObject);
+  const polar = MODES.indexOf('polar-slerp');
+  const perRound = t.rounds.map((ns, r) => ns / results[polar].rounds[r]);
+  const threeRatioMedian = round(median(perRound));
+  const threeRatioRange = [round(Math.min(...perRound)), round(Math.max(...perRound))];
+  const flat = flatness(random(7));
+  const flatRatio = round(Math.max(...flat.map((f) => f.nsPerObject)) / Math.min(...flat.map((f) => f.nsPerObject)));
+  FLAT_KEYS.forEach((keys, j) => rows.push({
+    engine: `inbetween, ${FLAT_OBJECTS} objects x ${keys.toLocaleString('en-US')} keys`, mode: 'polar-slerp',
+    'ns/object': flat[j].nsPerObject, 'bytes/frame': '', 'eased / linear': '',
+  }));
   return {
     title: `Engine: ${OBJECTS} objects x ${KEYS} keys, local + world matrices per frame (${FRAMES} frames)`,
     rows,
     notes: [
-      `three.js ratio (our polar-slerp speed / three.js speed): ${threeRatio}x`,
+      `three.js ratio (our polar-slerp speed / three.js speed): best rounds ${threeRatio}x; median of ${ROUNDS} per-round ratios ${threeRatioMedian}x (range ${threeRatioRange[0]}x to ${threeRatioRange[1]}x)`,
+      `keys per timeline, 10 to 10,000: slowest / fastest ns/object = ${flatRatio}x (goal <= 1.3x)`,
       `eased: keys cycle through ${EASES.map((e) => JSON.stringify(e)).join(', ')}; step ignores eases; the goal is eased / linear <= 1.2x`,
-      'ns/object: best of 5 interleaved rounds; bytes/frame: all allocations in the frame loop (sampling heap profiler, 2,000 frames)',
+      `ns/object: best of ${ROUNDS} interleaved rounds in process CPU time, a full GC before each; bytes/frame: all allocations in the frame loop (sampling heap profiler, 2,000 frames)`,
     ],
-    json: { threeRatio, modes, eased, three: { nsPerObject: round(t.nsPerObject), bytesPerFrame: t.bytesPerFrame } },
+    json: { threeRatio, threeRatioMedian, threeRatioRange, flatKeys: Object.fromEntries(FLAT_KEYS.map((k, j) => [k, round(flat[j].nsPerObject)])), flatRatio, modes, eased, three: { nsPerObject: round(t.nsPerObject), bytesPerFrame: t.bytesPerFrame } },
   };
 }
 
