@@ -121,10 +121,10 @@ function cpuNs(): number {
 }
 
 /** One timed round of a loop after a GC, ns of CPU. */
-function timeRound(loop: Loop): number {
+function timeRound(loop: Loop, frames = FRAMES): number {
   collect();
   const t0 = cpuNs();
-  for (let k = 0; k < FRAMES; k++) loop(k);
+  for (let k = 0; k < frames; k++) loop(k);
   return cpuNs() - t0;
 }
 
@@ -134,10 +134,10 @@ function timeRound(loop: Loop): number {
  * keeps every round (for per-round ratios) and each loop's best, then
  * measures what each loop allocates per frame. `objects[i]` is loop i's object count.
  */
-function measureAll(loops: Loop[], objects: number[] = loops.map(() => OBJECTS), withAllocations = true): (Measure & { rounds: number[] })[] {
+function measureAll(loops: Loop[], objects: number[] = loops.map(() => OBJECTS), withAllocations = true, frames = FRAMES): (Measure & { rounds: number[] })[] {
   const rounds = loops.map(() => [] as number[]);
-  for (const loop of loops) for (let k = 0; k < FRAMES; k++) loop(k);
-  for (let r = 0; r < ROUNDS; r++) loops.forEach((loop, i) => rounds[i].push(timeRound(loop) / (FRAMES * objects[i])));
+  for (const loop of loops) for (let k = 0; k < frames; k++) loop(k);
+  for (let r = 0; r < ROUNDS; r++) loops.forEach((loop, i) => rounds[i].push(timeRound(loop, frames) / (frames * objects[i])));
   return loops.map((loop, i) => ({
     nsPerObject: Math.min(...rounds[i]), rounds: rounds[i], bytesPerFrame: withAllocations ? allocated(loop) : NaN,
   }));
@@ -169,7 +169,8 @@ function flatness(rand: () => number): Measure[] {
     e.setFrame((k * 0.37) % ((FLAT_KEYS[j] - 1) * SPACING));
     e.update();
   });
-  return measureAll(loops, loops.map(() => FLAT_OBJECTS), false);
+  // As many evaluations per round as the main loops (FRAMES x OBJECTS), so a round is long enough to time.
+  return measureAll(loops, loops.map(() => FLAT_OBJECTS), false, (FRAMES * OBJECTS) / FLAT_OBJECTS);
 }
 
 /** Calls an inspector method; in-process sessions answer synchronously. */

@@ -16,7 +16,7 @@ import type { Mode } from './mode';
 import { M, STRIDE, packKeys } from './keys';
 import { KERNELS, OVERSHOOT_KERNELS, type Segment } from './kernels';
 import { type Ease, EASE_BEZIER, EASE_HOLD, EASE_STRIDE, packEases, toEase } from './ease';
-import { bezierEasePrepared } from '../math';
+import { bezierEaseAt } from '../math';
 
 /**
  * A frame held in an object. Hot loops (the engine) pass frames this way:
@@ -44,7 +44,7 @@ export interface Key {
 /** Bound once: under Node's CommonJS transform each call through an import binding is a getter call. */
 const kernels = KERNELS;
 const overshoot = OVERSHOOT_KERNELS;
-const ease = bezierEasePrepared;
+const ease = bezierEaseAt;
 const segment: Segment = { a: 0, b: 0, h: 0, t: 0 };
 const at: FrameRef = { frame: 0 };
 
@@ -111,7 +111,7 @@ export class Timeline {
       m.set(matrix);
       if (e !== undefined) this.eases[i] = e;
     } else {
-      m = Float64Array.from(matrix);
+      m = new Float64Array(matrix);
       this.keyFrames.splice(i, 0, frame);
       this.matrices.splice(i, 0, m);
       this.eases.splice(i, 0, e ?? 'linear');
@@ -128,7 +128,7 @@ export class Timeline {
   replaceKeys(keys: Iterable<KeyInput>): void {
     const list = Array.from(keys, (k) => {
       checkKey(k.frame, k.matrix);
-      return { frame: k.frame, matrix: affine(Float64Array.from(k.matrix)), ease: k.ease === undefined ? 'linear' : toEase(k.ease) };
+      return { frame: k.frame, matrix: affine(new Float64Array(k.matrix)), ease: k.ease === undefined ? 'linear' : toEase(k.ease) };
     });
     if (list.length === 0) throw new RangeError('a timeline needs at least one keyframe');
     const order = list.map((_, i) => i).sort((a, b) => list[a].frame - list[b].frame || b - a);
@@ -245,7 +245,7 @@ export class Timeline {
     const o = k * EASE_STRIDE;
     const kind = e[o];
     if (kind === EASE_HOLD) return this.hold(out, k);
-    if (kind === EASE_BEZIER) segment.t = ease(e, o + 1, segment.t);
+    if (kind === EASE_BEZIER) ease(segment, e, o + 1);
     const t = segment.t;
     (t >= 0 && t <= 1 ? kernels : overshoot)[mode](out, this.data, segment);
     this.heldKey = -1;

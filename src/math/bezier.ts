@@ -18,6 +18,8 @@
 // The prepared path accepts its Newton step only when a second residual
 // shows the step below the same tolerance, else it runs the bracketed loop
 // inside the table interval. u <= 0 gives exactly 0, u >= 1 exactly 1.
+// bezierEaseAt works in place on a { t } object, so that per-frame callers pass
+// and get no double across a call (V8 boxes those where it does not inline).
 // Cost: plain solve about 4-5 Newton steps (~6 multiply-adds and a division
 // each) for the presets, at most BEZIER_MAX_ITERATIONS; prepared: a table
 // lookup, one Newton step and one more residual; no allocation.
@@ -65,24 +67,43 @@ export function bezierY(c: ArrayLike<number>, o: number, s: number): number {
 export function bezierSolve(c: ArrayLike<number>, o: number, u: number): number {
   if (!(u > 0)) return 0;
   if (u >= 1) return 1;
-  return solveIn(c, o, u, 0, 1, u);
+  root.u = u;
+  root.lo = 0;
+  root.hi = 1;
+  root.s = u;
+  solveIn(c, o, root);
+  return root.s;
 }
 
-/** The bracketed Newton / bisection loop from s, for a root in [lo, hi]. */
-function solveIn(c: ArrayLike<number>, o: number, u: number, lo: number, hi: number, s: number): number {
+/** A solve in progress: target u, bracket [lo, hi], current s (an object, so no double is boxed in calls). */
+interface Root {
+  u: number;
+  lo: number;
+  hi: number;
+  s: number;
+}
+
+const root: Root = { u: 0, lo: 0, hi: 1, s: 0 };
+
+/** The bracketed Newton / bisection loop from r.s for a root in [r.lo, r.hi]; leaves the root in r.s. */
+function solveIn(c: ArrayLike<number>, o: number, r: Root): void {
   const ax = c[o], bx = c[o + 1], cx = c[o + 2];
+  const u = r.u;
+  let lo = r.lo;
+  let hi = r.hi;
+  let s = r.s;
   for (let i = 0; i < BEZIER_MAX_ITERATIONS; i++) {
     const x = ((ax * s + bx) * s + cx) * s - u;
-    if (x === 0) return s;
+    if (x === 0) break;
     if (x > 0) hi = s;
     else lo = s;
     const newton = s - x / ((3 * ax * s + 2 * bx) * s + cx);
     const next = newton >= lo && newton <= hi ? newton : 0.5 * (lo + hi);
     const step = next - s;
     s = next;
-    if (step < BEZIER_S_TOLERANCE && step > -BEZIER_S_TOLERANCE) return s;
+    if (step < BEZIER_S_TOLERANCE && step > -BEZIER_S_TOLERANCE) break;
   }
-  return s;
+  r.s = s;
 }
 
 /** The eased value y(s) where x(s) = u; exactly 0 at u <= 0 and 1 at u >= 1. */
@@ -127,8 +148,28 @@ export function bezierPrepare<T extends { [i: number]: number }>(out: T, o: numb
  * BEZIER_S_TOLERANCE; otherwise the bracketed loop inside the table interval.
  */
 export function bezierEasePrepared(c: ArrayLike<number>, o: number, u: number): number {
-  if (!(u > 0)) return 0;
-  if (u >= 1) return 1;
+  held.t = u;
+  bezierEaseAt(held, c, o);
+  return held.t;
+}
+
+const held = { t: 0 };
+
+/**
+ * bezierEasePrepared in place: replaces ref.t (the input u) by the eased
+ * value. For per-frame loops: no double crosses a call boundary, so nothing
+ * is boxed even where the JIT does not inline.
+ */
+export function bezierEaseAt(ref: { t: number }, c: ArrayLike<number>, o: number): void {
+  const u = ref.t;
+  if (!(u > 0)) {
+    ref.t = 0;
+    return;
+  }
+  if (u >= 1) {
+    ref.t = 1;
+    return;
+  }
   const ax = c[o], bx = c[o + 1], cx = c[o + 2];
   const f = u * N;
   const j = Math.floor(f);
@@ -143,11 +184,16 @@ export function bezierEasePrepared(c: ArrayLike<number>, o: number, u: number): 
   const s1 = s - (((ax * s + bx) * s + cx) * s - u) * inv;
   const step = (((ax * s1 + bx) * s1 + cx) * s1 - u) * inv;
   const d = s1 - s;
-  let root = s1 - step;
-  if (!(step < BEZIER_S_TOLERANCE && step > -BEZIER_S_TOLERANCE && d < GUESS_STEP && d > -GUESS_STEP && root >= 0 && root <= 1)) {
-    root = solveIn(c, o, u, Math.max(0, lo - 1e-9), Math.min(1, hi + 1e-9), s);
+  let solved = s1 - step;
+  if (!(step < BEZIER_S_TOLERANCE && step > -BEZIER_S_TOLERANCE && d < GUESS_STEP && d > -GUESS_STEP && solved >= 0 && solved <= 1)) {
+    root.u = u;
+    root.lo = Math.max(0, lo - 1e-9);
+    root.hi = Math.min(1, hi + 1e-9);
+    root.s = s;
+    solveIn(c, o, root);
+    solved = root.s;
   }
-  return ((c[o + 3] * root + c[o + 4]) * root + c[o + 5]) * root;
+  ref.t = ((c[o + 3] * solved + c[o + 4]) * solved + c[o + 5]) * solved;
 }
 
 const scratch = new Float64Array(BEZIER_COEFFICIENTS);

@@ -18,6 +18,6 @@ export { squadControlPoints, squad, SQUAD_MAX_CONTROL_LOG } from './squad';
 export { catmullRomUniform, catmullRomTangent, hermite, lerpArray, CATMULL_ROM_BASIS } from './spline';
 export { polarDecompose2, polarInterpolate2, mat2FromRows, rotation2 } from './polar2';
 export {
-  bezierCoefficients, bezierX, bezierY, bezierSolve, bezierEase, cubicBezier, bezierPrepare, bezierEasePrepared,
+  bezierCoefficients, bezierX, bezierY, bezierSolve, bezierEase, cubicBezier, bezierPrepare, bezierEasePrepared, bezierEaseAt,
   BEZIER_COEFFICIENTS, BEZIER_PREPARED, BEZIER_TABLE_INTERVALS, BEZIER_S_TOLERANCE, BEZIER_MAX_ITERATIONS,
 } from './bezier';

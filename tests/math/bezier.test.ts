@@ -5,7 +5,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
-  BEZIER_COEFFICIENTS, BEZIER_PREPARED, bezierCoefficients, bezierEase, bezierEasePrepared, bezierPrepare, bezierSolve, bezierX, bezierY,
+  BEZIER_COEFFICIENTS, BEZIER_PREPARED, bezierCoefficients, bezierEase, bezierEaseAt, bezierEasePrepared, bezierPrepare, bezierSolve, bezierX, bezierY,
   cubicBezier,
 } from '../../src/math/index';
 
@@ -130,6 +130,18 @@ describe('bezierSolve and bezierEase', () => {
     fc.assert(fc.property(unit, unit, unit, (p, q, u) => {
       expect(Math.abs(cubicBezier(p, p, q, q, u) - u)).toBeLessThan(1e-11);
     }));
+  });
+
+  it('bezierEaseAt replaces ref.t in place, as bezierEasePrepared returns it', () => {
+    const c = bezierPrepare(new Float64Array(2 + BEZIER_PREPARED), 2, 0.25, 0.1, 0.25, 1);
+    for (const u of [-1, 0, 0.1, 0.5, 0.93, 1, 3]) {
+      const ref = { t: u };
+      bezierEaseAt(ref, c, 2);
+      expect(ref.t).toBe(bezierEasePrepared(c, 2, u));
+    }
+    const ref = { t: 0.5 };
+    bezierEaseAt(ref, c, 2);
+    expect(Math.abs(ref.t - 0.80240338758485698951)).toBeLessThan(1e-12);
   });
 
   it('reads the curve at an offset', () => {
