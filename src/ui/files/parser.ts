@@ -9,7 +9,7 @@
 // to start or crashes) the text is parsed here by parseScene, so the outcome
 // never depends on the worker; nothing here touches the session; one worker
 // serves every request (ids match replies).
-// Cost: O(text) on the worker plus O(keys) here in slices of 500 objects.
+// Cost: O(text) on the worker plus O(keys) here in slices of SLICE_OBJECTS objects.
 import { parseScene, type Scene, type SceneError } from '../../scene';
 import { fromWire, type SceneWire } from '../../scene/wire';
 
@@ -28,6 +28,13 @@ export type ParseReply =
 /** What a parse gives: the scene, or every problem found. */
 export type ParseOutcome = { ok: true; scene: Scene } | { ok: false; errors: SceneError[] };
 
+/**
+ * Objects rebuilt between two yields. Packing a key (its polar decomposition)
+ * costs several µs on the main thread, so 100 objects of 20 keys stay near
+ * 10-40 ms per task on a loaded 2-core machine.
+ */
+const SLICE_OBJECTS = 100;
+
 let worker: Worker | null = null;
 let nextId = 1;
 const waiting = new Map<number, (reply: ParseReply | null) => void>();
@@ -42,7 +49,7 @@ export async function parseSceneText(text: string, name: string): Promise<ParseO
 /** The outcome a reply carries; the scene rebuilt in slices, awaiting `pause` between them. */
 export async function readReply(reply: ParseReply, pause: () => Promise<void>): Promise<ParseOutcome> {
   if (!reply.ok) return { ok: false, errors: reply.errors };
-  return { ok: true, scene: await fromWire(reply.wire, pause) };
+  return { ok: true, scene: await fromWire(reply.wire, pause, SLICE_OBJECTS) };
 }
 
 /**
