@@ -78,6 +78,32 @@ export class Timeline {
     this.version = 0;
   }
 
+  /**
+   * A timeline over keys that were already checked and packed (by another
+   * Timeline of the same keys, e.g. on a worker): `frames` increasing
+   * integers, one affine `matrices[k]` and ease per key, `data` the packKeys
+   * output for them (packedData() of the original). Adopts the arrays as
+   * they are (no copy, no decomposition); evaluation is bit-identical to a
+   * timeline built from the keys.
+   */
+  static adopt(frames: number[], matrices: Float64Array[], eases: Ease[], data: Float64Array): Timeline {
+    const t = new Timeline([{ frame: frames[0], matrix: matrices[0] }]); // same shape as every timeline; packs nothing
+    t.keyFrames = frames;
+    t.matrices = matrices;
+    t.eases = eases;
+    t.data = data;
+    t.anyEase = t.eased;
+    if (t.anyEase) t.easeData = packEases(t.easeData, eases);
+    t.stale = false;
+    return t;
+  }
+
+  /** The packed key data (keys.ts layout, STRIDE numbers per key), packing first if needed; do not write. */
+  packedData(): Float64Array {
+    if (this.stale) this.prepare();
+    return this.data;
+  }
+
   /** Number of keys (at least 1). */
   get size(): number {
     return this.keyFrames.length;

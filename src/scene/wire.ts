@@ -10,6 +10,7 @@
 // reply it posts), so the protocol is tested without a worker.
 // Cost: O(keys) both ways; rebuilding runs in slices so the caller can yield.
 import type { Ease } from '../anim/ease';
+import { STRIDE } from '../anim/keys';
 import { Timeline } from '../anim/timeline';
 import type { SceneError } from './check';
 import { parseScene } from './load';
@@ -28,6 +29,8 @@ export interface SceneWire {
   readonly keyMatrices: Float64Array;
   /** Every key's ease, or null when every key is linear (the common case costs nothing). */
   readonly keyEases: Ease[] | null;
+  /** Every key's packed data (anim/keys.ts layout, STRIDE numbers per key), computed by the sender. */
+  readonly keyData: Float64Array;
 }
 
 /** Packs a scene; `transfer` lists the buffers to hand to postMessage. */
@@ -38,6 +41,7 @@ export function toWire(scene: Scene): { wire: SceneWire; transfer: ArrayBuffer[]
   const total = keyStart[n];
   const keyFrames = new Int32Array(total);
   const keyMatrices = new Float64Array(16 * total);
+  const keyData = new Float64Array(STRIDE * total);
   const objects: WireObject[] = new Array(n);
   const eased = scene.objects.some((o) => o.timeline.eased);
   const keyEases: Ease[] | null = eased ? new Array<Ease>(total) : null;
@@ -45,6 +49,7 @@ export function toWire(scene: Scene): { wire: SceneWire; transfer: ArrayBuffer[]
     const { timeline, ...rest } = scene.objects[i];
     objects[i] = rest;
     let k = keyStart[i];
+    keyData.set(timeline.packedData(), STRIDE * k);
     for (const key of timeline.keys()) {
       keyFrames[k] = key.frame;
       keyMatrices.set(key.matrix, 16 * k);
@@ -52,32 +57,34 @@ export function toWire(scene: Scene): { wire: SceneWire; transfer: ArrayBuffer[]
       k++;
     }
   }
-  const wire: SceneWire = { scene: { ...scene, objects }, keyStart, keyFrames, keyMatrices, keyEases };
-  return { wire, transfer: [keyStart.buffer, keyFrames.buffer, keyMatrices.buffer] as ArrayBuffer[] };
+  const wire: SceneWire = { scene: { ...scene, objects }, keyStart, keyFrames, keyMatrices, keyEases, keyData };
+  return { wire, transfer: [keyStart.buffer, keyFrames.buffer, keyMatrices.buffer, keyData.buffer] as ArrayBuffer[] };
 }
 
 /**
  * Rebuilds the scene from a wire in slices of `slice` objects, awaiting
- * `pause()` between slices (to keep the page responsive); each timeline is
- * evaluated once at `warmFrame` so its key data is packed before playback.
+ * `pause()` between slices (to keep the page responsive). The timelines
+ * adopt views of the wire's arrays, packed data included, so nothing is
+ * copied or decomposed again here.
  */
 export async function fromWire(wire: SceneWire, pause: () => Promise<void>, slice = 500): Promise<Scene> {
-  const { keyStart, keyFrames, keyMatrices, keyEases } = wire;
+  const { keyStart, keyFrames, keyMatrices, keyEases, keyData } = wire;
   const objects = wire.scene.objects;
   const out: SceneObject[] = new Array(objects.length);
-  const scratch = new Float64Array(16);
-  const mode = wire.scene.timeline.interpolation;
   for (let first = 0; first < objects.length; first += slice) {
     if (first > 0) await pause();
     const last = Math.min(objects.length, first + slice);
     for (let i = first; i < last; i++) {
-      const keys = [];
-      for (let k = keyStart[i]; k < keyStart[i + 1]; k++) {
-        keys.push({ frame: keyFrames[k], matrix: keyMatrices.subarray(16 * k, 16 * k + 16), ease: keyEases ? keyEases[k] : undefined });
+      const a = keyStart[i], b = keyStart[i + 1];
+      const frames: number[] = new Array(b - a);
+      const matrices: Float64Array[] = new Array(b - a);
+      const eases: Ease[] = new Array(b - a);
+      for (let k = a; k < b; k++) {
+        frames[k - a] = keyFrames[k];
+        matrices[k - a] = keyMatrices.subarray(16 * k, 16 * k + 16);
+        eases[k - a] = keyEases ? keyEases[k] : 'linear';
       }
-      const timeline = new Timeline(keys);
-      timeline.evaluate(scratch, wire.scene.timeline.start, objects[i].interpolation ?? mode);
-      out[i] = { ...objects[i], timeline };
+      out[i] = { ...objects[i], timeline: Timeline.adopt(frames, matrices, eases, keyData.subarray(STRIDE * a, STRIDE * b)) };
     }
   }
   return { ...wire.scene, objects: out };

@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { parseScene, serializeScene } from '../../src/scene';
 import { fromWire, parseReply, toWire } from '../../src/scene/wire';
+import { MODES } from '../../src/anim';
+import { STRIDE } from '../../src/anim/keys';
 
 const m = (x: number, y = 0) => [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x, y, 0, 1];
 
@@ -22,7 +24,7 @@ describe('scene wire', () => {
     const r = parseScene(text, 'wire.json');
     if (!r.ok) throw new Error(JSON.stringify(r.errors));
     const { wire, transfer } = toWire(r.scene);
-    expect(transfer.length).toBe(3);
+    expect(transfer.length).toBe(4);
     expect(wire.keyFrames).toEqual(new Int32Array([0, 10, 30, 0]));
     let pauses = 0;
     const back = await fromWire(structuredClone(wire), async () => void pauses++, 1);
@@ -37,11 +39,27 @@ describe('scene wire', () => {
     expect(back.objects[1].interpolation).toBe('step');
     expect(back.timeline).toEqual({ fps: 30, start: 0, end: 40, interpolation: 'catmull-rom', loop: 'ping-pong', speed: 2, playRange: [5, 30] });
     expect(Array.from(back.cameras[0].matrix)).toEqual(m(0, 5));
+    // The adopted packed data evaluates bit for bit like the original, in every mode, and edits still work.
+    const x = new Float64Array(16), y = new Float64Array(16);
+    for (const mode of MODES) {
+      for (let f = -1; f <= 41; f += 0.7) {
+        for (let i = 0; i < 2; i++) {
+          r.scene.objects[i].timeline.evaluate(x, f, mode);
+          back.objects[i].timeline.evaluate(y, f, mode);
+          expect(Array.from(y)).toEqual(Array.from(x));
+        }
+      }
+    }
+    back.objects[0].timeline.set(20, m(9));
+    r.scene.objects[0].timeline.set(20, m(9));
+    back.objects[0].timeline.evaluate(y, 15.5, 'catmull-rom');
+    r.scene.objects[0].timeline.evaluate(x, 15.5, 'catmull-rom');
+    expect(Array.from(y)).toEqual(Array.from(x));
   });
   it('parseReply answers like parseScene: the packed scene with its buffers, or the errors', () => {
     const good = parseReply(text, 'wire.json');
     expect(good.reply.ok).toBe(true);
-    expect(good.transfer.map((b) => b.byteLength)).toEqual([3 * 4, 4 * 4, 4 * 16 * 8]);
+    expect(good.transfer.map((b) => b.byteLength)).toEqual([3 * 4, 4 * 4, 4 * 16 * 8, 4 * STRIDE * 8]);
     const bad = parseReply(text.replace('"fovY":40', '"fovY":400'), 'wire.json');
     expect(bad).toEqual({ reply: { ok: false, errors: [{ path: 'cameras[0].fovY', message: 'expected degrees between 0 and 180 (exclusive), got the number 400' }] }, transfer: [] });
   });
