@@ -7,6 +7,16 @@ export default defineConfig({
   base: './',
   build: {
     target: 'es2022',
+    // terser with module-level compression shaves ~0.8 KiB gzipped off the
+    // first load against the default minifier (the 60 KiB budget is tight)
+    minify: 'terser',
+    terserOptions: {
+      module: true,
+      toplevel: true,
+      ecma: 2020,
+      compress: { passes: 3, unsafe_arrows: true, unsafe_methods: true, unsafe_symbols: true, unsafe_regexp: true, keep_fargs: false },
+      format: { comments: false },
+    },
     rollupOptions: {
       input: {
         studio: resolve(import.meta.dirname, 'index.html'),

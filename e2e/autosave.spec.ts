@@ -48,7 +48,7 @@ for (const [objects, keys, mb] of [[400, 130, 7], [400, 1100, 60]] as const) {
     await page.goto('/');
     await waitReady(page);
     await openBig(page, text, info.outputPath('big.json'));
-    await expect(page.getByTestId('scene-name')).toHaveText(`Big ${objects}x${keys}`, { timeout: 60_000 });
+    await expect(page.getByTestId('scene-name')).toHaveText(`Big ${objects}x${keys}`, { timeout: 300_000 }); // a hang guard: opening 60 MB took over 60 s at load 39
     await selectObject(page, 'Cube 3');
     await page.keyboard.press(']');
     await expect(page.getByTestId('current-frame')).toHaveText('1');

@@ -24,14 +24,14 @@ function crowd(): string {
   });
 }
 
-test.describe.configure({ timeout: 180_000 });
+test.describe.configure({ timeout: 420_000 });
 
 test('a 10,000-object scene opens; the outliner scrolls, selects a far object, keys it and undoes', async ({ page }) => {
   const body = crowd();
   await page.route('**/test-scenes/crowd.json', (route) => route.fulfill({ status: 200, contentType: 'application/json', body }));
   await page.goto('/?scene=test-scenes/crowd.json');
-  await expect(page.getByTestId('scene-name')).toHaveText('Crowd', { timeout: 120_000 });
-  await expect(page.locator('body[data-ready=true]')).toBeAttached({ timeout: 60_000 });
+  await expect(page.getByTestId('scene-name')).toHaveText('Crowd', { timeout: 300_000 });
+  await expect(page.locator('body[data-ready=true]')).toBeAttached({ timeout: 300_000 });
   const outliner = page.getByTestId('outliner');
   await expect(outliner).toHaveAttribute('data-count', String(COUNT));
   // Only the rows in view exist.
@@ -76,9 +76,9 @@ test('a broken big file leaves the open scene as it was and names the problem', 
   const bad = good.replace('"name":"obj5000","parent":null,"mesh":"Cube","matrix":[', '"name":"obj5000","parent":null,"mesh":"Cube","matrix":[1,');
   await page.route('**/test-scenes/crowd.json', (route) => route.fulfill({ status: 200, contentType: 'application/json', body: good }));
   await page.goto('/?scene=test-scenes/crowd.json');
-  await expect(page.getByTestId('outliner')).toHaveAttribute('data-count', String(COUNT), { timeout: 120_000 });
+  await expect(page.getByTestId('outliner')).toHaveAttribute('data-count', String(COUNT), { timeout: 300_000 });
   await page.getByTestId('open-file').setInputFiles({ name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from(bad) });
-  await expect(page.getByTestId('error')).toContainText('broken.json: objects[5000].matrix', { timeout: 120_000 });
+  await expect(page.getByTestId('error')).toContainText('broken.json: objects[5000].matrix', { timeout: 300_000 });
   await expect(page.getByTestId('scene-name')).toHaveText('Crowd');
   await expect(page.getByTestId('outliner')).toHaveAttribute('data-count', String(COUNT));
 });

@@ -36,7 +36,7 @@ import { WorkKeeper } from './ui/storage/keeper';
 import { CameraRig } from './ui/viewport/camerarig';
 import { DrawList, type OverlayProvider } from './ui/viewport/drawlist';
 import { markDrawn } from './ui/viewport/drawnstate';
-import { ExportView } from './ui/viewport/exportview';
+import { LazyExportFrames } from './ui/viewport/exportframes';
 import { Framer } from './ui/viewport/framer';
 import { ManipulatorTool } from './ui/viewport/manipulator';
 import { buildMeshes } from './ui/viewport/meshes';
@@ -127,7 +127,7 @@ export class Studio implements ActionHost {
     this.renderer = new Renderer(this.layout.canvas, { onContextRestored: () => this.requestDraw() });
     this.fileFeatures = new FileFeatures({
       store, messages, fileSlot: this.toolbar.fileSlot, viewSlot: this.toolbar.viewSlot, stage: this.layout.stage,
-      frames: new ExportView(this.renderer, this.rig.matricesFn), autosave: this.autosaveView,
+      frames: new LazyExportFrames(this.renderer, this.rig.matricesFn), autosave: this.autosaveView,
       viewportSize: () => ({ width: this.layout.canvas.width, height: this.layout.canvas.height }),
     });
     attachKeyboard(this.fly, act, () => this.dopesheet.contexts());

@@ -16,6 +16,6 @@ describe('studio first load', () => {
     const size = await buildStudio(dir);
     const detail = Object.entries(size.byFile).map(([f, gz]) => `${f} ${kib(gz)} KiB`).join(', ');
     expect(size.files, detail).toBeGreaterThan(0);
-    expect(kib(size.gzip), `first load ${kib(size.gzip)} KiB: ${detail}`).toBeLessThanOrEqual(FIRST_LOAD_BUDGET_KIB);
+    expect(size.gzip, `first load ${kib(size.gzip)} KiB: ${detail}`).toBeLessThanOrEqual(FIRST_LOAD_BUDGET_KIB * 1024);
   });
 });

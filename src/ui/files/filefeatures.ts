@@ -29,7 +29,7 @@ export interface FileFeaturesHost {
   /** The viewport's drawing-buffer size in device pixels. */
   viewportSize(): { width: number; height: number };
   /** The autosave indicator and warning (panels/autosave.ts). */
-  readonly autosave: { readonly indicator: HTMLElement; readonly warning: HTMLElement; saved(): void };
+  readonly autosave: { readonly indicator: HTMLElement; readonly warning: HTMLElement; saved(): void; edited(): void };
 }
 
 /** Scene files, interchange, notes and export, wired into the page. */
@@ -50,6 +50,7 @@ export class FileFeatures {
     host.fileSlot.append(button('glTF', 'Export the animation as glTF binary (.glb)', () => void this.interchange.exportGlb(), { testid: 'export-gltf', attrs: { 'aria-label': 'Export glTF' } }));
     store.changed.subscribe((c) => {
       if (c.kind === 'load') this.notes.hide();
+      host.autosave.edited();
     });
     this.exporter = new ExportController({
       store, frames: host.frames, viewportSize: () => host.viewportSize(),

@@ -40,7 +40,7 @@ export class Interchange {
     }
     const { serializeScene } = await import('../../scene/serialize');
     this.store.install(r.scene, r.source, { text: serializeScene(r.scene) });
-    this.notes.show(`Imported ${r.source}`, r.notes);
+    this.notes.show(`Imported ${r.source}`, r.notes.map((n) => ({ kind: n.kind, text: io.formatNote(n) })));
     this.messages.status(`Opened ${r.source}`);
   }
 
@@ -52,7 +52,7 @@ export class Interchange {
     const out = await io.exportGlb(s.scene);
     const name = `${sceneFileName(s.scene.name).replace(/\.json$/, '')}.glb`;
     downloadBytes(name, out.bytes, 'model/gltf-binary');
-    this.notes.show(`Exported ${name}`, out.notes);
+    this.notes.show(`Exported ${name}`, out.notes.map((n) => ({ kind: n.kind, text: io.formatNote(n) })));
     this.messages.status(`Exported ${name}`);
   }
 }

@@ -3,9 +3,13 @@
 // note per line, object first. Hidden while there is nothing to say.
 // Invariants: note text (from files) reaches the DOM only as textContent.
 // Cost: O(notes) per show.
-import type { Note } from '../../io/notes';
-import { formatNote } from '../../io/notes';
 import { button, el } from '../widgets/dom';
+
+/** One note as shown: its kind and its line of text (io/notes.ts formats it). */
+export interface NoteLine {
+  readonly kind: string;
+  readonly text: string;
+}
 
 /** The notes panel. */
 export class NotesView {
@@ -25,9 +29,9 @@ export class NotesView {
   }
 
   /** Lists `notes` under `title`; hides the panel when there are none. */
-  show(title: string, notes: readonly Note[]): void {
+  show(title: string, notes: readonly NoteLine[]): void {
     this.title.textContent = `${title}: ${notes.length} note${notes.length === 1 ? '' : 's'}`;
-    this.list.replaceChildren(...notes.map((n) => el('li', { testid: 'import-note', text: formatNote(n), attrs: { 'data-kind': n.kind } })));
+    this.list.replaceChildren(...notes.map((n) => el('li', { testid: 'import-note', text: n.text, attrs: { 'data-kind': n.kind } })));
     this.element.hidden = notes.length === 0;
   }
 

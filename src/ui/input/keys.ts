@@ -118,15 +118,3 @@ export function matchBinding(e: KeyLike, table: readonly Binding[] = BINDINGS, c
   return null;
 }
 
-/** Rows the help overlay adds for held keys and the mouse (not in the action table). */
-export const HELD_HELP: readonly (readonly [string, string])[] = [
-  ['w a s d', 'fly forward / left / back / right'],
-  ['Space / Shift', 'fly up / down'],
-  ['q / e', 'roll'],
-  ['arrows', 'turn (pitch / yaw)'],
-  ['drag', 'orbit the camera (or drag a manipulator handle)'],
-  ['wheel', 'zoom'],
-  ['right-click, Ctrl+click', 'pick the object under the pointer'],
-  ['Ctrl+C / Ctrl+V', 'dope sheet: copy keys / paste at this frame'],
-  ['dope sheet: click, Shift, box; drag, Ctrl+drag', 'select keys; move / scale them'],
-];

@@ -3,7 +3,9 @@
 // write fails, a warning over the viewport (`[data-testid=autosave-warning]`)
 // that stays until a later write or a file save succeeds, with a Save button.
 // Invariants: the warning can only be hidden by a success, never by a timer
-// or another message; text only via textContent.
+// or another message; after a file save, failing retries of the work that
+// file holds do not raise it again, a failure after the next change does;
+// text only via textContent.
 // Cost: O(1) per status change.
 import type { AutosaveStatus } from '../session/autosave';
 import { button, el } from '../widgets/dom';
@@ -15,6 +17,8 @@ export class AutosaveView {
   /** Goes over the viewport. */
   readonly warning: HTMLElement;
   private readonly warningText: HTMLElement;
+  /** A file save holds everything since the last change: failures do not warn until the next change. */
+  private covered = false;
 
   constructor(onSave: () => void) {
     this.indicator = el('span', { class: 'autosave-state', testid: 'autosave-state', attrs: { 'data-state': 'pending', title: 'Autosave' } });
@@ -36,12 +40,18 @@ export class AutosaveView {
         : state === 'off' ? 'This browser gives the page no storage: nothing is autosaved' : 'Autosaving…';
     if (status?.state === 'failed') {
       this.warningText.textContent = `Autosave failed: ${status.message}. Your latest changes are only in this tab; save the scene file to keep them (the studio keeps retrying).`;
-      this.warning.hidden = false;
+      this.warning.hidden = this.covered;
     } else if (status?.state === 'saved') this.warning.hidden = true;
   }
 
   /** A file save succeeded: the work is safe, so the warning may go. */
   saved(): void {
+    this.covered = true;
     this.warning.hidden = true;
+  }
+
+  /** The scene changed (load, edit, undo, redo): a failing autosave matters again. */
+  edited(): void {
+    this.covered = false;
   }
 }

@@ -1,32 +1,20 @@
-// The key-binding overlay (`?`), generated from the binding table so it always
-// lists what the keys really do. Escape, `?` or a click outside closes it.
+// The key-binding overlay (`?`); its dialog (helptable.ts, generated from the
+// binding table so it always lists what the keys really do) loads on the first
+// open. Escape, `?` or a click outside closes it.
 // Invariants: it is a modal dialog (role=dialog, aria-modal) while open and is
-// hidden (not just transparent) while closed.
-// Cost: built once.
-import { button, el } from '../widgets/dom';
-import { BINDINGS, HELD_HELP } from '../input/keys';
+// hidden (not just transparent) while closed; `open` is true from the moment
+// it is asked to show, so keys are held back while the dialog loads.
+// Cost: one dynamic import and one build, on the first open.
+import { el } from '../widgets/dom';
 
 /** The help overlay widget. */
 export class HelpOverlay {
   readonly element: HTMLElement;
-  private readonly dialog: HTMLElement;
+  private dialog: HTMLElement | null = null;
+  private wanted = false;
 
   constructor() {
-    const rows = new Map<string, string[]>();
-    for (const b of BINDINGS) rows.set(b.help, [...(rows.get(b.help) ?? []), b.label]);
-    const table = el('table', {}, [
-      el('tbody', {}, [
-        ...[...rows].map(([help, labels]) => row(labels.join(', '), help)),
-        ...HELD_HELP.map(([keys, help]) => row(keys, help)),
-      ]),
-    ]);
-    this.dialog = el('div', { class: 'help-dialog', attrs: { role: 'dialog', 'aria-modal': 'true', 'aria-labelledby': 'help-title' } }, [
-      el('h2', { text: 'Key bindings', attrs: { id: 'help-title' } }),
-      table,
-      el('p', { class: 'muted', text: 'No binding fires while typing in a field; Escape leaves the field.' }),
-      button('Close', 'Close (Escape)', () => this.close(), { class: 'close' }),
-    ]);
-    this.element = el('div', { class: 'help-overlay', testid: 'help' }, [this.dialog]);
+    this.element = el('div', { class: 'help-overlay', testid: 'help' });
     this.element.hidden = true;
     this.element.addEventListener('click', (e) => {
       if (e.target === this.element) this.close();
@@ -34,7 +22,7 @@ export class HelpOverlay {
   }
 
   get open(): boolean {
-    return !this.element.hidden;
+    return this.wanted;
   }
 
   toggle(): void {
@@ -43,16 +31,25 @@ export class HelpOverlay {
   }
 
   show(): void {
-    this.element.hidden = false;
-    (this.dialog.querySelector('button.close') as HTMLElement).focus();
+    this.wanted = true;
+    if (this.dialog) return this.reveal();
+    void import('./helptable').then(({ helpDialog }) => {
+      if (!this.dialog) {
+        this.dialog = helpDialog(() => this.close());
+        this.element.append(this.dialog);
+      }
+      if (this.wanted) this.reveal();
+    });
   }
 
   close(): void {
+    this.wanted = false;
     this.element.hidden = true;
     if (this.element.contains(document.activeElement)) (document.activeElement as HTMLElement).blur();
   }
-}
 
-function row(keys: string, help: string): HTMLElement {
-  return el('tr', {}, [el('th', {}, [el('kbd', { text: keys })]), el('td', { text: help })]);
+  private reveal(): void {
+    this.element.hidden = false;
+    (this.dialog!.querySelector('button.close') as HTMLElement).focus();
+  }
 }

@@ -1,224 +1,68 @@
-// The inspector: the selected object's name, mesh, parent, key status and
-// interpolation mode, and its local transform as translation, rotation (XYZ
-// Euler degrees), stretch (the symmetric factor of the polar decomposition:
-// diagonal "scale" and off-diagonal "shear") and the raw 4x4 matrix. Every
-// field is editable; an edit reports a whole new local matrix.
-// Invariants: the full-precision decomposition is kept, so editing one field
-// changes only that component (the rounded text of the others is never read
-// back); the field being typed in is never overwritten by updates; invalid
-// text marks the field aria-invalid and reports nothing; names are text only.
-// Cost: setMatrix decomposes once (one polar decomposition) and rewrites 30
-// input values, only when the matrix differs from the one shown.
-import { composeTransform, decomposeTransform, mat3FromQuat, quatFromMat3 } from '../../../math';
-import { MODES, type Mode } from '../../../anim/mode';
-import { button, el, setOptions } from '../../widgets/dom';
-import { eulerFromMat3, mat3FromEuler } from './euler';
-import { formatNumber, parseNumber } from '../../widgets/format';
+// The inspector panel's eager shell: its heading and empty state are in the
+// first load; the fields (fields.ts: translation, rotation, stretch, matrix,
+// mode, key buttons) load on the first selection and then take every call.
+// Invariants: until the fields arrive, the latest show / setKeyState /
+// setMatrix are remembered and replayed once, so nothing a caller said is
+// lost; after that the shell only forwards.
+// Cost: one dynamic import on the first selection; O(1) per call.
+import { el } from '../../widgets/dom';
+import type { InspectorFields } from './fields';
+import type { InspectorCallbacks, InspectorInfo } from './types';
 
-/** Descriptive facts about the selected object. */
-export interface InspectorInfo {
-  readonly name: string;
-  readonly mesh: string;
-  readonly material: string;
-  readonly parent: string;
-  /** The object's own mode, or null when it follows the scene. */
-  readonly mode: Mode | null;
-  readonly sceneMode: Mode;
-}
-
-/** What the inspector reports. */
-export interface InspectorCallbacks {
-  /** A field edit produced this new local matrix (a fresh array the callee may keep). */
-  onMatrix(m: Float64Array): void;
-  /** The per-object interpolation select changed (null: follow the scene). */
-  onMode(mode: Mode | null): void;
-  /** The "key" / "remove key" buttons. */
-  onKey(): void;
-  onUnkey(): void;
-}
-
-type Group = 't' | 'r' | 's' | 'h' | 'm';
-const SHEAR = [[0, 1], [0, 2], [1, 2]] as const; // (row, col) of S's off-diagonal entries
+export type { InspectorCallbacks, InspectorInfo } from './types';
 
 /** The inspector panel. */
 export class Inspector {
   readonly element: HTMLElement;
-  private readonly body: HTMLElement;
   private readonly empty: HTMLElement;
-  private readonly title: HTMLElement;
-  private readonly facts: HTMLElement;
-  private readonly keyState: HTMLElement;
-  private readonly modeSelect: HTMLSelectElement;
-  private readonly inputs = new Map<string, HTMLInputElement>();
-  private readonly shown = new Float64Array(16);
-  private readonly t = new Float64Array(3);
-  private readonly q = new Float64Array(4);
-  private readonly s = new Float64Array(9);
-  private readonly euler = new Float64Array(3);
-  private readonly r3 = new Float64Array(9);
+  private fields: InspectorFields | null = null;
+  private loading = false;
+  private info: InspectorInfo | null = null;
+  private keyState: [number, boolean, number, boolean] | null = null;
+  private readonly matrix = new Float64Array(16);
   private hasMatrix = false;
 
   constructor(private readonly callbacks: InspectorCallbacks) {
-    this.title = el('h3', { class: 'object-name' });
-    this.facts = el('dl', { class: 'facts' });
-    this.keyState = el('p', { class: 'key-state', testid: 'key-state' });
-    this.modeSelect = el('select', { attrs: { 'aria-label': 'Object interpolation' }, testid: 'object-interpolation' });
-    this.modeSelect.addEventListener('change', () => {
-      const v = this.modeSelect.value;
-      this.callbacks.onMode(v === '' ? null : (v as Mode));
-    });
-    const keyButtons = el('div', { class: 'row-buttons' }, [
-      button('Key (n)', 'Key the current pose at this frame', () => this.callbacks.onKey()),
-      button('Remove key (m)', 'Remove the key at this frame', () => this.callbacks.onUnkey()),
-    ]);
-    this.body = el('div', { class: 'inspector-body' }, [
-      this.title, this.facts, this.keyState, keyButtons,
-      el('label', { class: 'field-row' }, [el('span', { text: 'Interpolation' }), this.modeSelect]),
-      this.vectorFieldset('Translation', 't', ['x', 'y', 'z']),
-      this.vectorFieldset('Rotation (XYZ °)', 'r', ['x', 'y', 'z']),
-      this.vectorFieldset('Scale (stretch diagonal)', 's', ['x', 'y', 'z']),
-      this.vectorFieldset('Shear (stretch off-diagonal)', 'h', ['xy', 'xz', 'yz']),
-      this.matrixFieldset(),
-    ]);
     this.empty = el('p', { class: 'muted', text: 'Select an object: click it in the outliner, right-click or Ctrl+click it in the viewport.' });
     this.element = el('aside', { class: 'panel inspector', testid: 'inspector', attrs: { 'aria-label': 'Inspector' } }, [
-      el('h2', { text: 'Inspector' }), this.empty, this.body,
+      el('h2', { text: 'Inspector' }), this.empty,
     ]);
-    this.body.hidden = true;
-    this.body.addEventListener('change', (e) => this.onField(e.target as HTMLInputElement));
-    this.body.addEventListener('keydown', (e) => this.onFieldKey(e));
   }
 
   /** Shows an object's facts, or the empty state for null. */
   show(info: InspectorInfo | null): void {
-    this.body.hidden = info === null;
+    this.info = info;
     this.empty.hidden = info !== null;
-    this.hasMatrix = false;
-    if (!info) return;
-    this.title.textContent = info.name;
-    this.facts.replaceChildren(
-      ...fact('Mesh', info.mesh), ...fact('Material', info.material), ...fact('Parent', info.parent),
-    );
-    setOptions(this.modeSelect, [['', `scene (${info.sceneMode})`], ...MODES.map((m) => [m, m] as const)]);
-    this.modeSelect.value = info.mode ?? '';
+    if (this.fields) {
+      this.fields.body.hidden = info === null;
+      if (info) this.fields.show(info);
+    } else if (info) this.load();
   }
 
   /** Shows whether the current frame holds a key, how many there are, and whether the pose is unkeyed. */
   setKeyState(frame: number, keyed: boolean, keyCount: number, posed: boolean): void {
-    const where = keyed ? `key at frame ${frame}` : `frame ${frame}: between keys`;
-    const text = `${where} · ${keyCount} key${keyCount === 1 ? '' : 's'}${posed ? ' · unkeyed pose (n keys it)' : ''}`;
-    if (this.keyState.textContent !== text) this.keyState.textContent = text;
+    if (this.fields) this.fields.setKeyState(frame, keyed, keyCount, posed);
+    else this.keyState = [frame, keyed, keyCount, posed];
   }
 
   /** Shows a local matrix (skips the work when it is the one already shown). */
   setMatrix(m: ArrayLike<number>): void {
-    if (this.hasMatrix && sameMatrix(this.shown, m)) return;
-    for (let i = 0; i < 16; i++) this.shown[i] = m[i];
+    if (this.fields) return this.fields.setMatrix(m);
+    for (let i = 0; i < 16; i++) this.matrix[i] = m[i];
     this.hasMatrix = true;
-    decomposeTransform(this.t, this.q, this.s, this.shown);
-    mat3FromQuat(this.r3, this.q);
-    eulerFromMat3(this.euler, this.r3);
-    this.fill();
   }
 
-  private fill(): void {
-    for (let i = 0; i < 3; i++) {
-      this.put(`t${i}`, this.t[i]);
-      this.put(`r${i}`, this.euler[i]);
-      this.put(`s${i}`, this.s[i * 4]);
-      this.put(`h${i}`, this.s[SHEAR[i][1] * 3 + SHEAR[i][0]]);
-    }
-    for (let i = 0; i < 16; i++) this.put(`m${i}`, this.shown[i]);
+  private load(): void {
+    if (this.loading) return;
+    this.loading = true;
+    void import('./fields').then(({ InspectorFields }) => {
+      const f = new InspectorFields(this.callbacks);
+      this.element.append(f.body);
+      f.body.hidden = this.info === null;
+      if (this.info) f.show(this.info);
+      if (this.keyState) f.setKeyState(...this.keyState);
+      if (this.hasMatrix) f.setMatrix(this.matrix);
+      this.fields = f;
+    });
   }
-
-  private put(id: string, v: number): void {
-    const input = this.inputs.get(id)!;
-    if (document.activeElement === input) return;
-    input.value = formatNumber(v, id[0] === 'r' ? 3 : 4);
-    input.removeAttribute('aria-invalid');
-  }
-
-  private onField(input: HTMLInputElement): void {
-    const id = input.dataset.field;
-    if (!id || !this.hasMatrix) return;
-    const v = parseNumber(input.value);
-    if (v === null) {
-      input.setAttribute('aria-invalid', 'true');
-      return;
-    }
-    input.removeAttribute('aria-invalid');
-    const out = this.edited(id[0] as Group, Number(id.slice(1)), v);
-    if (!sameMatrix(out, this.shown)) this.callbacks.onMatrix(out);
-  }
-
-  /** The matrix with one component replaced, recomposed from the precise parts. */
-  private edited(group: Group, k: number, v: number): Float64Array {
-    const out = Float64Array.from(this.shown);
-    if (group === 'm') {
-      out[k] = v;
-      return out;
-    }
-    const t = Float64Array.from(this.t), q = Float64Array.from(this.q), s = Float64Array.from(this.s);
-    if (group === 't') t[k] = v;
-    if (group === 's') s[k * 4] = v;
-    if (group === 'h') {
-      const [r, c] = SHEAR[k];
-      s[c * 3 + r] = v;
-      s[r * 3 + c] = v;
-    }
-    if (group === 'r') {
-      const e = Float64Array.from(this.euler);
-      e[k] = v;
-      quatFromMat3(q, mat3FromEuler(new Float64Array(9), e));
-    }
-    return composeTransform(out, t, q, s) as Float64Array;
-  }
-
-  private onFieldKey(e: KeyboardEvent): void {
-    const input = e.target as HTMLInputElement;
-    if (input.tagName !== 'INPUT') return;
-    if (e.key === 'Enter') input.select(); // the browser commits (fires change) on Enter
-    else if (e.key === 'Escape') {
-      // drop the typing: the next frame refills every field from the engine's
-      // current matrix (the cached one may be older than an edit just made)
-      input.blur();
-      this.hasMatrix = false;
-    }
-  }
-
-  private vectorFieldset(legend: string, group: Group, labels: readonly string[]): HTMLElement {
-    const cells = labels.map((label, i) => this.field(`${group}${i}`, `${legend} ${label}`, label));
-    return el('fieldset', { class: `vector group-${group}` }, [el('legend', { text: legend }), ...cells]);
-  }
-
-  private matrixFieldset(): HTMLElement {
-    const grid = el('div', { class: 'matrix-grid' });
-    for (let row = 0; row < 4; row++) {
-      for (let col = 0; col < 4; col++) {
-        const input = this.input(`m${col * 4 + row}`, `matrix row ${row + 1} column ${col + 1}`);
-        if (row === 3) input.disabled = true; // the affine bottom row is fixed
-        grid.appendChild(input);
-      }
-    }
-    return el('fieldset', { class: 'matrix' }, [el('legend', { text: 'Local matrix (rows)' }), grid]);
-  }
-
-  private field(id: string, ariaLabel: string, label: string): HTMLElement {
-    return el('label', { class: 'cell' }, [el('span', { text: label }), this.input(id, ariaLabel)]);
-  }
-
-  private input(id: string, ariaLabel: string): HTMLInputElement {
-    const input = el('input', { attrs: { type: 'text', inputmode: 'decimal', spellcheck: 'false', 'aria-label': ariaLabel, 'data-field': id } });
-    this.inputs.set(id, input);
-    return input;
-  }
-}
-
-function fact(term: string, value: string): HTMLElement[] {
-  return [el('dt', { text: term }), el('dd', { text: value })];
-}
-
-function sameMatrix(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
-  for (let i = 0; i < 16; i++) if (a[i] !== b[i]) return false;
-  return true;
 }
