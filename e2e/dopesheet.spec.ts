@@ -45,10 +45,10 @@ test.beforeEach(async ({ page }) => {
 
 test('rows in outliner order, every key a marker; the toggle and u close it', async ({ page }) => {
   await expect(page.getByTestId('dopesheet-row')).toHaveCount(3);
-  expect(await page.getByTestId('dopesheet-row').evaluateAll((els) => els.map((e) => e.getAttribute('data-name')))).toEqual(['Box', 'Ball', 'Arm']);
-  expect(await frames(page, 'Box')).toEqual([0, 10, 20]);
-  expect(await frames(page, 'Ball')).toEqual([0]);
-  expect(await frames(page, 'Arm')).toEqual([5, 15, 25]);
+  await expect.poll(() => page.getByTestId('dopesheet-row').evaluateAll((els) => els.map((e) => e.getAttribute('data-name')))).toEqual(['Box', 'Ball', 'Arm']);
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20]);
+  await expect.poll(() => frames(page, 'Ball')).toEqual([0]);
+  await expect.poll(() => frames(page, 'Arm')).toEqual([5, 15, 25]);
   await page.getByTestId('dopesheet-toggle').click();
   await expect(page.getByTestId('dopesheet')).toBeHidden();
   await expect(page.getByTestId('dopesheet-toggle')).toHaveAttribute('aria-pressed', 'false');
@@ -58,13 +58,13 @@ test('rows in outliner order, every key a marker; the toggle and u close it', as
 
 test('click, Shift+click, box (Shift adds), Ctrl+A and Escape select keys; the strip shows them', async ({ page }) => {
   await key(page, 'Box', 10).click();
-  expect(await selected(page)).toEqual(['Box@10']);
+  await expect.poll(() => selected(page)).toEqual(['Box@10']);
   await key(page, 'Arm', 15).click({ modifiers: ['Shift'] });
-  expect(await selected(page)).toEqual(['Arm@15', 'Box@10']);
+  await expect.poll(() => selected(page)).toEqual(['Arm@15', 'Box@10']);
   await key(page, 'Box', 10).click({ modifiers: ['Shift'] });
-  expect(await selected(page)).toEqual(['Arm@15']);
+  await expect.poll(() => selected(page)).toEqual(['Arm@15']);
   await key(page, 'Box', 0).click();
-  expect(await selected(page)).toEqual(['Box@0']);
+  await expect.poll(() => selected(page)).toEqual(['Box@0']);
   // a box from left of Box@10 to right of Arm@15, across the three rows
   const a = await center(page, 'Box', 10), b = await center(page, 'Arm', 15);
   await page.mouse.move(a.x - 12, a.y - 8);
@@ -72,7 +72,7 @@ test('click, Shift+click, box (Shift adds), Ctrl+A and Escape select keys; the s
   await page.mouse.move(b.x, b.y, { steps: 4 });
   await page.mouse.move(b.x + 12, b.y + 8, { steps: 2 });
   await page.mouse.up();
-  expect(await selected(page)).toEqual(['Arm@15', 'Box@10']);
+  await expect.poll(() => selected(page)).toEqual(['Arm@15', 'Box@10']);
   // Shift adds a box around Box@20
   const c = await center(page, 'Box', 20);
   await page.keyboard.down('Shift');
@@ -81,7 +81,7 @@ test('click, Shift+click, box (Shift adds), Ctrl+A and Escape select keys; the s
   await page.mouse.move(c.x + 8, c.y + 8, { steps: 3 });
   await page.mouse.up();
   await page.keyboard.up('Shift');
-  expect(await selected(page)).toEqual(['Arm@15', 'Box@10', 'Box@20']);
+  await expect.poll(() => selected(page)).toEqual(['Arm@15', 'Box@10', 'Box@20']);
   await selectObject(page, 'Box');
   await expect(page.locator('[data-testid=keyframe-marker].selected')).toHaveCount(2);
   await page.keyboard.press('Control+a');
@@ -101,12 +101,12 @@ test('dragging moves every selected key by whole frames live, one undo; landing 
   await expect(key(page, 'Box', 12)).toBeVisible(); // live, before release
   await page.mouse.move(from.x + 3 * ppf, from.y, { steps: 2 });
   await page.mouse.up();
-  expect(await frames(page, 'Box')).toEqual([0, 13, 20]);
-  expect(await frames(page, 'Arm')).toEqual([5, 18, 25]);
-  expect(await selected(page)).toEqual(['Arm@18', 'Box@13']);
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 13, 20]);
+  await expect.poll(() => frames(page, 'Arm')).toEqual([5, 18, 25]);
+  await expect.poll(() => selected(page)).toEqual(['Arm@18', 'Box@13']);
   await page.keyboard.press('Control+z');
   await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20]);
-  expect(await frames(page, 'Arm')).toEqual([5, 15, 25]);
+  await expect.poll(() => frames(page, 'Arm')).toEqual([5, 15, 25]);
   // Box@10 onto Box@20: it replaces that key and the status line says so
   await key(page, 'Box', 10).click();
   const p = await center(page, 'Box', 10);
@@ -140,7 +140,7 @@ test('scale about the current frame: the input (Enter) and Ctrl+drag, each undon
   await scale.fill('0.5');
   await scale.press('Enter');
   await expect.poll(() => frames(page, 'Box')).toEqual([0, 5, 10]);
-  expect(await frames(page, 'Arm')).toEqual([3, 8, 13]); // 2.5 -> 3, 7.5 -> 8, 12.5 -> 13
+  await expect.poll(() => frames(page, 'Arm')).toEqual([3, 8, 13]); // 2.5 -> 3, 7.5 -> 8, 12.5 -> 13
   await page.keyboard.press('Escape'); // leaves the field
   await page.keyboard.press('Control+z');
   await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20]);
@@ -156,11 +156,11 @@ test('scale about the current frame: the input (Enter) and Ctrl+drag, each undon
   await page.mouse.up();
   await page.keyboard.up('Control');
   await expect.poll(() => frames(page, 'Box')).toEqual([15, 20, 25]);
-  expect(await frames(page, 'Arm')).toEqual([18, 23, 28]); // 30 + round(-12.5) = 18, 30 + round(-7.5) = 23, 30 + round(-2.5) = 28
-  expect(await frames(page, 'Ball')).toEqual([15]);
+  await expect.poll(() => frames(page, 'Arm')).toEqual([18, 23, 28]); // 30 + round(-12.5) = 18, 30 + round(-7.5) = 23, 30 + round(-2.5) = 28
+  await expect.poll(() => frames(page, 'Ball')).toEqual([15]);
   await page.keyboard.press('Control+z');
   await expect.poll(() => frames(page, 'Arm')).toEqual([5, 15, 25]);
-  expect(await frames(page, 'Box')).toEqual([0, 10, 20]);
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20]);
 });
 
 test('Delete removes the selected keys; an object keeps its last key and says so', async ({ page }) => {
@@ -168,7 +168,7 @@ test('Delete removes the selected keys; an object keeps its last key and says so
   await key(page, 'Ball', 0).click({ modifiers: ['Shift'] });
   await page.keyboard.press('Delete');
   await expect.poll(() => frames(page, 'Box')).toEqual([0, 20]);
-  expect(await frames(page, 'Ball')).toEqual([0]);
+  await expect.poll(() => frames(page, 'Ball')).toEqual([0]);
   await expect(page.getByTestId('status')).toContainText('Ball kept its last key');
   await page.keyboard.press('Control+z');
   await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20]);
@@ -197,8 +197,8 @@ test('Ctrl+C / Ctrl+V copy keys through the system clipboard and paste at the cu
   await page.evaluate(() => navigator.clipboard.writeText('hello, not keys'));
   await page.keyboard.press('Control+v');
   await expect(page.getByTestId('status')).toContainText('does not hold Inbetween keys');
-  expect(await frames(page, 'Ball')).toEqual([0]);
-  expect(await frames(page, 'Box')).toEqual([0, 10, 20]);
+  await expect.poll(() => frames(page, 'Ball')).toEqual([0]);
+  await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20]);
 });
 
 test('play range, loop mode and speed: undoable, saved as version 2, played under page.clock', async ({ page }) => {
@@ -291,7 +291,7 @@ test('changing fps offers to keep every key\'s time in seconds (one undo)', asyn
   await fps.press('Escape');
   await page.getByTestId('fps-keep-seconds').click();
   await expect.poll(() => frames(page, 'Box')).toEqual([0, 5, 10]);
-  expect(await frames(page, 'Arm')).toEqual([3, 8, 13]);
+  await expect.poll(() => frames(page, 'Arm')).toEqual([3, 8, 13]);
   await expect(page.getByTestId('range-end')).toHaveValue('15');
   await page.keyboard.press('Control+z');
   await expect.poll(() => frames(page, 'Box')).toEqual([0, 10, 20]);
