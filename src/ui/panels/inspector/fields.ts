@@ -36,6 +36,8 @@ export class InspectorFields {
   private readonly euler = new Float64Array(3);
   private readonly r3 = new Float64Array(9);
   private hasMatrix = false;
+  /** Escape asked for a refill from the engine on the next setMatrix. */
+  private stale = false;
 
   constructor(private readonly callbacks: InspectorCallbacks) {
     this.title = el('h3', { class: 'object-name' });
@@ -83,7 +85,8 @@ export class InspectorFields {
 
   /** Shows a local matrix (skips the work when it is the one already shown). */
   setMatrix(m: ArrayLike<number>): void {
-    if (this.hasMatrix && sameMatrix(this.shown, m)) return;
+    if (this.hasMatrix && !this.stale && sameMatrix(this.shown, m)) return;
+    this.stale = false;
     for (let i = 0; i < 16; i++) this.shown[i] = m[i];
     this.hasMatrix = true;
     decomposeTransform(this.t, this.q, this.s, this.shown);
@@ -150,10 +153,11 @@ export class InspectorFields {
     if (input.tagName !== 'INPUT') return;
     if (e.key === 'Enter') input.select(); // the browser commits (fires change) on Enter
     else if (e.key === 'Escape') {
-      // drop the typing: the next frame refills every field from the engine's
-      // current matrix (the cached one may be older than an edit just made)
+      // drop the typing at once, and refill from the engine on the next frame
+      // even when its matrix equals the cached one (which may predate an edit)
       input.blur();
-      this.hasMatrix = false;
+      this.fill();
+      this.stale = true;
     }
   }
 
