@@ -2,19 +2,7 @@
 // system Chromium (CHROMIUM_PATH, else `chromium` on PATH) with WebGL2 on
 // SwiftShader. Fixed viewport and device scale factor so screenshots compare.
 import { defineConfig } from '@playwright/test';
-import { execSync } from 'node:child_process';
-
-function chromiumPath(): string | undefined {
-  if (process.env.CHROMIUM_PATH) return process.env.CHROMIUM_PATH;
-  for (const name of ['chromium', 'chromium-browser', 'google-chrome']) {
-    try {
-      return execSync(`command -v ${name}`, { encoding: 'utf8' }).trim();
-    } catch {
-      /* try the next name */
-    }
-  }
-  return undefined;
-}
+import { chromiumPath } from './bench/chromium';
 
 const args = [
   '--use-angle=swiftshader',

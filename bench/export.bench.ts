@@ -10,7 +10,7 @@
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
-import { execSync } from 'node:child_process';
+import { chromiumPath } from './chromium';
 import { build, preview } from 'vite';
 import { chromium, type Page } from '@playwright/test';
 import type { BenchReport } from './report';
@@ -19,15 +19,6 @@ import { benchScene } from './page.bench';
 const root = resolve(import.meta.dirname, '..');
 const PORT = 4192;
 const OBJECTS = 100;
-
-function chromiumPath(): string | undefined {
-  if (process.env.CHROMIUM_PATH) return process.env.CHROMIUM_PATH;
-  try {
-    return execSync('command -v chromium || command -v chromium-browser', { encoding: 'utf8' }).trim() || undefined;
-  } catch {
-    return undefined;
-  }
-}
 
 interface Timing {
   seconds: number;

@@ -10,7 +10,7 @@
 import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
-import { execSync } from 'node:child_process';
+import { chromiumPath } from './chromium';
 import { build, preview } from 'vite';
 import { buildStudio, cssGzip, kib, pageJs } from './firstload';
 import { chromium } from '@playwright/test';
@@ -77,15 +77,6 @@ export function benchScene(n: number): string {
     objects,
     cameras: [{ name: 'Top', matrix: [1, 0, 0, 0, 0, 0.6, 0.8, 0, 0, -0.8, 0.6, 0, 0, 30, 22, 1], fovY: 50, near: 0.1, far: 500 }],
   });
-}
-
-function chromiumPath(): string | undefined {
-  if (process.env.CHROMIUM_PATH) return process.env.CHROMIUM_PATH;
-  try {
-    return execSync('command -v chromium || command -v chromium-browser', { encoding: 'utf8' }).trim() || undefined;
-  } catch {
-    return undefined;
-  }
 }
 
 interface FrameTimes {

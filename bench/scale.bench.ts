@@ -15,13 +15,13 @@
 // - interactions: `n`, Ctrl+Z, a click in the outliner, a wheel scroll of the
 //   outliner: main-thread CPU from the input to two frames later and its
 //   longest task, and wall time (handler plus next frame callback, longest long task).
-// Invariants: the scene is generated here (nothing read from public/ or
-// ../shared); both pages load the same file; never a pass/fail test.
+// Invariants: the scene is generated here (no file is read from public/ or
+// outside the repository); both pages load the same file; never a pass/fail test.
 // Cost: two vite builds, one preview server, ~2-4 minutes of Chromium.
 import { cpSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
-import { execSync } from 'node:child_process';
+import { chromiumPath } from './chromium';
 import { build, preview } from 'vite';
 import { chromium, type Browser, type CDPSession, type Page } from '@playwright/test';
 import type { BenchReport } from './report';
@@ -146,15 +146,6 @@ window.__bench = { on: false, frames: [], longtasks: [], readyAt: 0 };
   if (document.body) watch(); else document.addEventListener('DOMContentLoaded', watch);
 }
 `;
-
-function chromiumPath(): string | undefined {
-  if (process.env.CHROMIUM_PATH) return process.env.CHROMIUM_PATH;
-  try {
-    return execSync('command -v chromium || command -v chromium-browser', { encoding: 'utf8' }).trim() || undefined;
-  } catch {
-    return undefined;
-  }
-}
 
 interface Opened {
   page: Page;
