@@ -152,6 +152,7 @@ export class Studio implements ActionHost {
   /** Opens the start scene (`?scene=`, else this tab's autosave, else the default example) and starts the loop. */
   async start(search: string): Promise<void> {
     void listExamples().then((list) => this.toolbar.setExamples(list));
+    void this.tool.load().then(() => this.requestDraw());
     this.keeper = await WorkKeeper.open(this.store, (st) => this.autosaveView.show(st));
     const url = new URLSearchParams(search).get('scene');
     const errors: string[] = [];
@@ -293,6 +294,6 @@ export class Studio implements ActionHost {
     const frame = this.draw.build(this.width, this.height, this.stamp, this.view.grid, this.rig.matricesFn, manip, this.overlays, sel);
     this.renderer.render(frame);
     this.dirty = false;
-    markDrawn(this.layout.canvas, Math.round(s.engine.frame));
+    markDrawn(this.layout.canvas, Math.round(s.engine.frame), this.tool.loaded);
   }
 }

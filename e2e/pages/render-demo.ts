@@ -7,9 +7,11 @@
 // ?scene=demo|bench, ?n=1000.
 import { mat4 } from 'gl-matrix';
 import {
-  FlyController, hitManipulator, manipulatorBasis, perspective, projectPoint, Renderer, viewProjection,
+  FlyController, manipulatorBasis, perspective, Renderer,
   type DrawItem, type FrameDesc, type Ghost, type ManipulatorKind, type Pane, type PickResult,
 } from '../../src/render';
+import { hitManipulator } from '../../src/render/handlehit';
+import { projectPoint, viewProjection } from '../../src/render/ray';
 import { createProgram } from '../../src/render/program';
 
 const params = new URLSearchParams(location.search);

@@ -13,9 +13,8 @@ export {
   anyKey, clearKeys, createKeyState, FlyController, OrbitController, perspective, sceneCameraMatrices, setKey, viewFromCamera,
   type KeyState, type SceneCamera,
 } from './camera';
-export { closestOnLine, pointerRay, projectPoint, rayPlane, viewProjection } from './ray';
-export {
-  beginDrag, createDrag, dragTo, HANDLE, hitManipulator, manipulatorBasis, manipulatorScale, type Drag, type ManipulateSpace,
-} from './manipulate';
+// Rays, hit testing and drag math (ray.ts, handlehit.ts, handledrag.ts) are
+// imported directly by what uses them, so the studio can load them on demand.
+export { HANDLE, manipulatorBasis, manipulatorScale, type ManipulateSpace } from './manipulate';
 export { AXIS_COLORS } from './manipulator';
 export { MAX_LIGHTS } from './lights';

@@ -17,7 +17,6 @@ import { drawBatch, MODE, setShadingUniforms } from './shading';
 import { beginMask, compositeOutline, OUTLINE_RADIUS, resizeOutlineTarget } from './outline';
 import { beginPick, endPick, pickMatrix } from './picking';
 import { packManipulator } from './manipulator';
-import { copyMat4 } from './ray';
 import { createViewCull, setViewCull } from './culling';
 import { loc } from './program';
 
@@ -63,8 +62,10 @@ export class PaneScratch {
 
 /** Computes view·proj (double, then Float32), the culling planes and the eye position for a pane `height` device pixels tall. */
 function prepareCamera(s: PaneScratch, pane: Pane, height: number): void {
-  copyMat4(s.view, pane.view);
-  copyMat4(s.proj, pane.proj);
+  for (let i = 0; i < 16; i++) {
+    s.view[i] = pane.view[i];
+    s.proj[i] = pane.proj[i];
+  }
   mat4.multiply(s.viewProj, s.proj, s.view);
   setViewCull(s.cull, s.viewProj, s.proj[0], s.proj[5], height);
   for (let i = 0; i < 16; i++) s.viewProj32[i] = s.viewProj[i];

@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { mat4 } from 'gl-matrix';
-import { beginDrag, createDrag, dragTo, hitManipulator, manipulatorBasis, manipulatorScale } from '../../src/render/manipulate';
+import { beginDrag, createDrag, dragTo } from '../../src/render/handledrag';
+import { hitManipulator } from '../../src/render/handlehit';
+import { manipulatorBasis, manipulatorScale } from '../../src/render/manipulate';
 import type { Manipulator } from '../../src/render/frame';
 
 const f64 = (n: number) => new Float64Array(n);

@@ -16,7 +16,7 @@ export interface ExportPanelCallbacks {
   onCancel(): void;
 }
 
-const SIZE_LABELS: Record<ExportSizeChoice, string> = { viewport: 'Viewport size', '1280x720': '1280×720', '1920x1080': '1920×1080' };
+const SIZE_LABELS: Record<ExportSizeChoice, string> = { viewport: 'Viewport', '1280x720': '1280×720', '1920x1080': '1920×1080' };
 
 /** The toolbar group and the progress panel. */
 export class ExportPanel {

@@ -2,28 +2,23 @@
 // (world / parent) is active, the handle description the renderer draws on
 // the selection, hover highlighting, and a drag from press to release that
 // turns pointer positions into the selected object's new local matrix (the
-// math is render/manipulate's; this is the bookkeeping around it).
+// math is render's; this is the bookkeeping around it).
 // Invariants: `describe` and `move` reuse preallocated buffers (no
 // allocation while dragging); a drag remembers the object's state at the
-// press so the whole drag becomes one undoable edit.
+// press so the whole drag becomes one undoable edit. Until `load()` has
+// brought the pointer half (grab.ts), the handles are drawn but not hit.
 // Cost: O(1) per event (hit testing samples the rings).
 import type { Engine } from '../../anim';
 import type { Manipulator, ManipulatorKind, Mat4Like } from '../../render/frame';
-import { beginDrag, createDrag, dragTo, hitManipulator, manipulatorBasis, type ManipulateSpace } from '../../render/manipulate';
-import { pointerRay } from '../../render/ray';
+import { manipulatorBasis, type ManipulateSpace } from '../../render/manipulate';
+import type { Grab, PaneView } from './grab';
+
+export type { PaneView } from './grab';
 
 const IDENTITY = Float64Array.from([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
 
 /** Handle length in CSS pixels. */
 export const MANIPULATOR_SIZE = 96;
-
-/** A pane's camera, as the tool needs it for rays. */
-export interface PaneView {
-  readonly view: Mat4Like;
-  readonly proj: Mat4Like;
-  readonly width: number;
-  readonly height: number;
-}
 
 /** What a finished drag changed. */
 export interface DragResult {
@@ -41,17 +36,29 @@ export class ManipulatorTool {
   readonly handles: Manipulator = {
     kind: 'translate', origin: new Float64Array(3), basis: new Float64Array(9), size: MANIPULATOR_SIZE, hovered: -1,
   };
-  private readonly drag = createDrag();
   private readonly before = new Float64Array(16);
   private readonly after = new Float64Array(16);
-  private readonly rayO = new Float64Array(3);
-  private readonly rayD = new Float64Array(3);
+  private grab: Grab | null = null;
+  private loading: Promise<void> | null = null;
   private dragging = -1;
   private posed = false;
 
   /** True while a handle is being dragged. */
   get active(): boolean {
     return this.dragging >= 0;
+  }
+
+  /** True once the handles can be hit and dragged. */
+  get loaded(): boolean {
+    return this.grab !== null;
+  }
+
+  /** Loads the hit testing and drag math (the studio calls this at start). */
+  load(): Promise<void> {
+    this.loading ??= import('./grab').then((m) => {
+      this.grab = new m.Grab();
+    });
+    return this.loading;
   }
 
   /** Places the handles on object i (its world origin, the space's axes). */
@@ -68,7 +75,7 @@ export class ManipulatorTool {
 
   /** Highlights the handle under (x, y); returns whether the highlight changed. */
   hover(engine: Engine, i: number, pane: PaneView, x: number, y: number): boolean {
-    const axis = i < 0 ? -1 : hitManipulator(this.describe(engine, i), pane.view, pane.proj, pane.width, pane.height, x, y);
+    const axis = i < 0 || !this.grab ? -1 : this.grab.hit(this.describe(engine, i), pane, x, y);
     if (axis === this.handles.hovered) return false;
     this.handles.hovered = axis;
     return true;
@@ -76,10 +83,10 @@ export class ManipulatorTool {
 
   /** Starts a drag when (x, y) is on a handle of object i; returns whether it did. */
   press(engine: Engine, i: number, pane: PaneView, x: number, y: number): boolean {
-    if (i < 0) return false;
-    const axis = hitManipulator(this.describe(engine, i), pane.view, pane.proj, pane.width, pane.height, x, y);
-    if (axis < 0 || !this.ray(pane, x, y)) return false;
-    if (!beginDrag(this.drag, this.kind, axis, this.space, engine.local(i), parentWorld(engine, i), this.rayO, this.rayD)) return false;
+    const g = this.grab;
+    if (i < 0 || !g) return false;
+    const axis = g.hit(this.describe(engine, i), pane, x, y);
+    if (axis < 0 || !g.begin(this.kind, axis, this.space, engine.local(i), parentWorld(engine, i), pane, x, y)) return false;
     this.before.set(engine.local(i));
     this.posed = engine.isPosed(i);
     this.dragging = i;
@@ -89,8 +96,8 @@ export class ManipulatorTool {
 
   /** The dragged object's new local matrix for the pointer at (x, y), or null (keep the last pose). */
   move(pane: PaneView, x: number, y: number): Float64Array | null {
-    if (this.dragging < 0 || !this.ray(pane, x, y)) return null;
-    return dragTo(this.after, this.drag, this.rayO, this.rayD) ? this.after : null;
+    if (this.dragging < 0 || !this.grab) return null;
+    return this.grab.to(this.after, pane, x, y) ? this.after : null;
   }
 
   /** Ends the drag; returns what it changed, or null when nothing moved. */
@@ -108,10 +115,6 @@ export class ManipulatorTool {
   /** Abandons a drag (the scene was replaced). */
   cancel(): void {
     this.dragging = -1;
-  }
-
-  private ray(pane: PaneView, x: number, y: number): boolean {
-    return pointerRay(this.rayO, this.rayD, pane.view, pane.proj, x, y, pane.width, pane.height);
   }
 }
 
