@@ -51,7 +51,7 @@ export class EaseControls {
   /** Shows the ease of the key the controls apply to (null: nothing to apply to) and what they apply to. */
   show(ease: Ease | null, target: string): void {
     this.target.textContent = target;
-    this.target.title = target;
+    this.target.title = target && `The ease (the timing of the segment after a key) applies to ${target.slice(2)}`;
     this.select.disabled = ease === null;
     for (const input of this.inputs) input.disabled = ease === null;
     if (ease === null) return;

@@ -229,12 +229,12 @@ export class GraphEditor {
     if (selected && count > 0) {
       const object = selected.has(i) && selected.get(i)!.size > 0 ? i : Math.min(...selected.keys());
       const frame = Math.min(...selected.get(object)!);
-      return { keys: selected, shown: { object, frame }, text: `applies to ${count} selected key${count === 1 ? '' : 's'}` };
+      return { keys: selected, shown: { object, frame }, text: `→ ${count} selected key${count === 1 ? '' : 's'}` };
     }
     if (i < 0 || this.keys.length === 0) return { keys: new Map(), shown: null, text: '' };
     const frame = targetKey(this.keys, Math.round(s.engine.frame));
     const next = this.keys[this.keys.indexOf(frame) + 1];
-    const text = next === undefined ? `applies to key ${frame} (the last: no segment follows)` : `applies to key ${frame} (frames ${frame}–${next})`;
+    const text = next === undefined ? `→ key ${frame} (the last)` : `→ key ${frame} (to ${next})`;
     return { keys: targetKeys(i, [frame]), shown: { object: i, frame }, text };
   }
 
