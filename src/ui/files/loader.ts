@@ -20,13 +20,19 @@ export const KNOWN_EXAMPLES: readonly Example[] = [{ label: 'Robot', url: DEFAUL
 
 /** The text at `url`, or an error message. */
 export async function fetchText(url: string): Promise<{ ok: true; text: string } | { ok: false; message: string }> {
+  const r = await fetchBlob(url);
+  return r.ok ? { ok: true, text: await r.blob.text() } : r;
+}
+
+/** The body at `url` as a Blob (never decoded here), or an error message. */
+export async function fetchBlob(url: string): Promise<{ ok: true; blob: Blob } | { ok: false; message: string }> {
   try {
     const response = await fetch(url, { cache: 'no-cache' });
     if (!response.ok) return { ok: false, message: `${url}: could not load (HTTP ${response.status} ${response.statusText})` };
     if (/text\/html/i.test(response.headers.get('content-type') ?? '')) {
       return { ok: false, message: `${url}: could not load (the server sent an HTML page, not a scene file; is the address right?)` };
     }
-    return { ok: true, text: await response.text() };
+    return { ok: true, blob: await response.blob() };
   } catch (err) {
     return { ok: false, message: `${url}: could not load (${err instanceof Error ? err.message : String(err)})` };
   }

@@ -10,13 +10,13 @@
 // overlap, only the latest one started installs (an older one finishing
 // later is dropped); the saved text is canonical and cached until the scene
 // changes, so saving twice gives identical bytes for free.
-// Cost: O(file size) per load (on the worker above the threshold); O(scene
-// size) for the first save after a change.
+// Cost: O(file size) per load (on the worker above the threshold, where the
+// text is decoded too); O(scene size) for the first save after a change.
 import { formatErrors, parseScene, type Scene, type SceneError } from '../../scene';
 import type { InstallOptions, SessionStore } from '../session/store';
 import { sceneFileName } from '../widgets/format';
 import { downloadText } from './files';
-import { baseName, fetchText } from './loader';
+import { baseName, fetchBlob } from './loader';
 
 /** Texts longer than this (in UTF-16 units, about 1 MB) are parsed on the worker by loadTextAsync. */
 export const WORKER_TEXT_CHARS = 1 << 20;
@@ -43,14 +43,13 @@ export class SceneFiles {
 
   /** Reads and opens a file the user chose or dropped. */
   async openFile(file: File): Promise<void> {
-    let text: string;
+    let errors: string[] | null;
     try {
-      text = await file.text();
+      errors = await this.loadTextAsync(file, file.name);
     } catch (err) {
-      this.messages.error(`${file.name}: could not read the file (${err instanceof Error ? err.message : String(err)})`);
-      return;
+      errors = [`${file.name}: could not read the file (${err instanceof Error ? err.message : String(err)})`];
     }
-    this.report(await this.loadTextAsync(text, file.name), file.name);
+    this.report(errors, file.name);
   }
 
   /** Fetches and opens a scene URL. */
@@ -60,8 +59,8 @@ export class SceneFiles {
 
   /** Fetches and installs a scene URL; returns the error lines, or null on success. */
   async loadUrl(url: string): Promise<string[] | null> {
-    const r = await fetchText(url);
-    return r.ok ? this.loadTextAsync(r.text, url) : [r.message];
+    const r = await fetchBlob(url);
+    return r.ok ? this.loadTextAsync(r.blob, url) : [r.message];
   }
 
   /** Validates and installs scene text on the main thread, at once; returns the error lines, or null on success. */
@@ -72,21 +71,23 @@ export class SceneFiles {
   }
 
   /**
-   * loadText for texts of any size: above the threshold the text is
-   * parsed on the worker and the page stays responsive; the result and the
-   * messages are loadText's. A load overtaken by a later one installs nothing
-   * and resolves to null.
+   * loadText for texts (or Blobs: a File, a fetched body) of any size:
+   * above the threshold the worker reads and parses it, the page stays
+   * responsive and never holds the text (the autosave gets a Blob); the
+   * result and the messages are loadText's. A load overtaken by a later one
+   * installs nothing and resolves to null. Rejects when a Blob cannot be read.
    */
-  async loadTextAsync(text: string, source: string, options: InstallOptions = {}): Promise<string[] | null> {
-    if (text.length <= this.workerChars) return this.loadText(text, source, options);
+  async loadTextAsync(text: string | Blob, source: string, options: InstallOptions = {}): Promise<string[] | null> {
+    const size = typeof text === 'string' ? text.length : text.size;
+    if (size <= this.workerChars) return this.loadText(typeof text === 'string' ? text : await text.text(), source, options);
     const generation = ++this.generation;
     const { parseSceneText } = await import('./parser'); // only big texts need the worker's client
     const r = await parseSceneText(text, baseName(source));
     if (generation !== this.generation) return null;
-    return this.finish(r, text, source, options);
+    return this.finish(r, r.ok ? r.base : text, source, options);
   }
 
-  private finish(r: { ok: true; scene: Scene } | { ok: false; errors: SceneError[] }, text: string, source: string, options: InstallOptions): string[] | null {
+  private finish(r: { ok: true; scene: Scene } | { ok: false; errors: SceneError[] }, text: string | Blob, source: string, options: InstallOptions): string[] | null {
     if (!r.ok) return formatErrors(baseName(source), r.errors);
     this.store.install(r.scene, source, { ...options, text });
     return null;

@@ -16,17 +16,21 @@ import { fromWire, type SceneWire } from '../../scene/wire';
 /** A message to the worker. */
 export interface ParseRequest {
   readonly id: number;
-  readonly text: string;
+  /** The scene text, or a Blob of it (a chosen File, a fetched body) that the worker reads. */
+  readonly text: string | Blob;
   readonly name: string;
 }
 
 /** The worker's answer. */
 export type ParseReply =
-  | { readonly id: number; readonly ok: true; readonly wire: SceneWire }
+  | { readonly id: number; readonly ok: true; readonly wire: SceneWire; readonly base?: Blob }
   | { readonly id: number; readonly ok: false; readonly errors: SceneError[] };
 
-/** What a parse gives: the scene, or every problem found. */
-export type ParseOutcome = { ok: true; scene: Scene } | { ok: false; errors: SceneError[] };
+/**
+ * What a parse gives: the scene and its text for the autosave's base record
+ * (a Blob unless the text was parsed here from a string), or every problem found.
+ */
+export type ParseOutcome = { ok: true; scene: Scene; base: string | Blob } | { ok: false; errors: SceneError[] };
 
 /**
  * Objects rebuilt between two yields. Packing a key (its polar decomposition)
@@ -40,16 +44,20 @@ let nextId = 1;
 const waiting = new Map<number, (reply: ParseReply | null) => void>();
 
 /** Parses scene text like parseScene, on the worker when one can run (else here, synchronously). */
-export async function parseSceneText(text: string, name: string): Promise<ParseOutcome> {
+export async function parseSceneText(text: string | Blob, name: string): Promise<ParseOutcome> {
   const reply = await ask(text, name);
-  if (!reply) return parseScene(text, name);
-  return readReply(reply, yieldToPage);
+  if (!reply) {
+    const own = typeof text === 'string' ? text : await text.text();
+    const r = parseScene(own, name);
+    return r.ok ? { ...r, base: text } : r;
+  }
+  return readReply(reply, yieldToPage, text);
 }
 
-/** The outcome a reply carries; the scene rebuilt in slices, awaiting `pause` between them. */
-export async function readReply(reply: ParseReply, pause: () => Promise<void>): Promise<ParseOutcome> {
+/** The outcome a reply to a request for `text` carries; the scene rebuilt in slices, awaiting `pause` between them. */
+export async function readReply(reply: ParseReply, pause: () => Promise<void>, text: string | Blob): Promise<ParseOutcome> {
   if (!reply.ok) return { ok: false, errors: reply.errors };
-  return { ok: true, scene: await fromWire(reply.wire, pause, SLICE_OBJECTS) };
+  return { ok: true, scene: await fromWire(reply.wire, pause, SLICE_OBJECTS), base: reply.base ?? text };
 }
 
 /**
@@ -69,7 +77,7 @@ export function yieldToPage(): Promise<void> {
 }
 
 /** The worker's reply, or null when no worker could answer. */
-function ask(text: string, name: string): Promise<ParseReply | null> {
+function ask(text: string | Blob, name: string): Promise<ParseReply | null> {
   const w = getWorker();
   if (!w) return Promise.resolve(null);
   const id = nextId++;

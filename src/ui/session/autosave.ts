@@ -1,6 +1,6 @@
 // The studio's autosave, written incrementally to a record store (IndexedDB in
 // the page, a Map in tests). A session is stored as records: the text the
-// scene was loaded from ('base'), one record per object whose keys or mode
+// scene was loaded from ('base': a string, or a Blob of the text), one record per object whose keys or mode
 // changed since ('object/<i>'), the scene-wide fields ('scene'), one record
 // per undo-history entry ('edit/<id>'), the view state ('state': frame,
 // selection, unkeyed poses, the history's order) and 'meta'. An edit rewrites
@@ -10,7 +10,8 @@
 // never overlap and a failed one keeps its records dirty for the next try;
 // `status` says 'failed' from a failed write until a later write succeeds.
 // Cost: per flush O(records touched since the last one); a load writes the
-// base text once (one string copy).
+// base text once: a big file's is a Blob (the store keeps a reference, no
+// copy or encoding on the page's thread), a small one's a string.
 import type { Ease, LoopMode, Mode } from '../../anim';
 import type { Edit, Session } from './edits';
 import { type PlaybackFields, readPlayback } from './playfields';
@@ -106,7 +107,7 @@ export class Autosaver {
   private sceneDirty = false;
   private stateDirty = false;
   private reset = false;
-  private baseText: string | null = null;
+  private baseText: string | Blob | null = null;
   private revision = 0;
   private readonly ids = new WeakMap<Edit, number>();
   private nextId = 1;
@@ -183,7 +184,7 @@ export class Autosaver {
     return this.reset || this.sceneDirty || this.stateDirty || this.dirtyObjects.size > 0;
   }
 
-  private loaded(text: string | null): void {
+  private loaded(text: string | Blob | null): void {
     this.reset = true;
     // A scene without source text (built in code) is stored as its canonical text, made at the write (writeOnce).
     this.baseText = text;
@@ -230,7 +231,7 @@ export class Autosaver {
     }
   }
 
-  private batch(s: Session, taken: { objects: number[]; scene: boolean; reset: boolean; base: string | null }) {
+  private batch(s: Session, taken: { objects: number[]; scene: boolean; reset: boolean; base: string | Blob | null }) {
     const puts = new Map<string, unknown>();
     if (taken.reset) puts.set('base', taken.base ?? '');
     for (const i of taken.objects) puts.set(`object/${i}`, objectRecord(s, i));

@@ -1,5 +1,5 @@
 // Reading an autosaved session back (see autosave.ts for the records): the
-// base text is validated by the scene loader like any file, then the stored
+// base text (read from its Blob when stored as one) is validated by the scene loader like any file, then the stored
 // objects and scene fields are laid over it, then the history and the view
 // state come back.
 // Invariants: nothing is installed unless every record checks out; a record
@@ -35,7 +35,18 @@ export interface RestoredSession {
   readonly warnings: readonly string[];
 }
 
-/** Rebuilds a session from its records; an error message when they do not check out. */
+/**
+ * restoreSession for records as the store gives them: a base stored as a Blob
+ * (big files, this build) is read as text first; a string base (small files,
+ * older builds) is used as it is. Rejects when the Blob cannot be read.
+ */
+export async function restoreStored(records: Map<string, unknown>): Promise<ReturnType<typeof restoreSession>> {
+  const base = records.get('base');
+  if (base instanceof Blob) records.set('base', await base.text());
+  return restoreSession(records);
+}
+
+/** Rebuilds a session from its records (a string base); an error message when they do not check out. */
 export function restoreSession(records: ReadonlyMap<string, unknown>): { ok: true; session: RestoredSession } | { ok: false; message: string } {
   const meta = records.get('meta') as AutosaveMeta | undefined;
   const base = records.get('base');

@@ -21,8 +21,8 @@ export interface SceneChange {
   readonly kind: ChangeKind;
   /** The edit applied, undone or redone (absent for a load). */
   readonly edit?: Edit;
-  /** For a load: the text the scene was read from, when there is one (the autosave keeps it). */
-  readonly text?: string;
+  /** For a load: the text the scene was read from (a Blob of it for big files), when there is one (the autosave keeps it). */
+  readonly text?: string | Blob;
 }
 
 /** Where an installed scene starts. */
@@ -31,8 +31,8 @@ export interface InstallOptions {
   readonly frame?: number;
   /** The name of the object to select. */
   readonly selection?: string | null;
-  /** The file text the scene was parsed from (handed to `changed` listeners once). */
-  readonly text?: string;
+  /** The file text the scene was parsed from, or a Blob of it (handed to `changed` listeners once). */
+  readonly text?: string | Blob;
 }
 
 /** The session and its change signals. */

@@ -70,11 +70,12 @@ export class WorkKeeper {
         return { kind: 'failed', message: `Could not read the autosave: ${err instanceof Error ? err.message : String(err)}` };
       }
       if (records) {
-        const { restoreSession, serializeScene } = await import('../session/restore'); // only a reload needs it
-        const r = restoreSession(records);
+        const { restoreStored, serializeScene } = await import('../session/restore'); // only a reload needs it
+        const base = records.get('base') as string | Blob;
+        const r = await restoreStored(records).catch((err: Error) => ({ ok: false as const, message: err.message }));
         if (!r.ok) return { kind: 'failed', message: `Could not restore the autosave: ${r.message}` };
         const same = from === this.claim.id;
-        this.install(r.session, same ? records.get('base') as string : serializeScene(r.session.scene), same);
+        this.install(r.session, same ? base : serializeScene(r.session.scene), same);
         this.dropLegacy();
         const how = this.claim.reason === 'duplicate' ? 'a copy of the session of the tab this one was duplicated from'
           : this.claim.reason === 'reopen' ? 'the work of a closed tab' : 'your autosaved session';
@@ -94,7 +95,7 @@ export class WorkKeeper {
     }
   }
 
-  private install(r: RestoredSession, text: string, same: boolean): void {
+  private install(r: RestoredSession, text: string | Blob, same: boolean): void {
     // The same session continues from its stored records (text: the base); a copy (a duplicated tab) writes itself out whole (text: its canonical text).
     const session = this.store.install(r.scene, r.meta.source, { frame: r.frame, selection: r.selection, text });
     this.store.history.restore(r.done, r.undone);

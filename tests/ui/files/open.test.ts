@@ -1,12 +1,13 @@
 // The two load paths give one result: loadText (main thread) and
 // loadTextAsync through the parse worker's protocol (a stand-in Worker that
-// runs the worker's own parseReply and structured-clones the reply, as
+// runs the worker's own answer and structured-clones the reply, as
 // postMessage does) install identical scenes and report identical lines for
 // every bad file; a failed load leaves the session untouched; an overtaken
 // load installs nothing.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { serializeScene } from '../../../src/scene';
-import { parseReply } from '../../../src/scene/wire';
+import { answer } from '../../../src/ui/files/parsework';
+import type { ParseRequest } from '../../../src/ui/files/parser';
 import { SceneFiles } from '../../../src/ui/files/open';
 import { SessionStore } from '../../../src/ui/session/store';
 import { F, cases, textOf } from '../../scene/badfiles';
@@ -17,11 +18,12 @@ class FakeWorker {
   static messages = 0;
   onmessage: ((e: { data: unknown }) => void) | null = null;
   onerror: ((e: unknown) => void) | null = null;
-  postMessage(m: { id: number; text: string; name: string }): void {
+  postMessage(m: ParseRequest): void {
     FakeWorker.messages++;
-    const r = parseReply(m.text, m.name);
-    const data = structuredClone({ id: m.id, ...r.reply }, { transfer: r.transfer });
-    setTimeout(() => this.onmessage?.({ data }), 0);
+    void answer(m).then((r) => {
+      const data = structuredClone(r.reply, { transfer: r.transfer as ArrayBuffer[] });
+      setTimeout(() => this.onmessage?.({ data }), 0);
+    });
   }
   terminate(): void {}
 }
@@ -85,5 +87,32 @@ describe('sync and worker loads', () => {
     b.files.loadText(JSON.stringify(two), 'two.json');
     await late;
     expect(b.store.session!.scene.name).toBe('Two');
+  });
+
+  it('read a Blob (a chosen file) on the worker, and hand the autosave a Blob of the text either way', async () => {
+    const text = JSON.stringify({ ...base(), name: 'Blobbed' });
+    const loads: (string | Blob | undefined)[] = [];
+    const b = files(true), a = files(false);
+    b.store.changed.subscribe((c) => loads.push(c.text));
+    const file = new Blob([text]);
+    expect(await b.files.loadTextAsync(file, 'blobbed.json')).toBeNull();
+    expect(b.store.session!.scene.name).toBe('Blobbed');
+    expect(loads.at(-1)).toBe(file);
+    expect(await b.files.loadTextAsync(text, 'again.json')).toBeNull();
+    const made = loads.at(-1);
+    expect(made).toBeInstanceOf(Blob);
+    expect(await (made as Blob).text()).toBe(text);
+    // A small Blob stays on the main-thread path, with its text as the base.
+    a.store.changed.subscribe((c) => loads.push(c.text));
+    expect(await a.files.loadTextAsync(file, 'small.json')).toBeNull();
+    expect(loads.at(-1)).toBe(text);
+  });
+
+  it('report a Blob that cannot be read as a problem at the root, and keep the scene', async () => {
+    const b = files(true);
+    b.files.loadText(JSON.stringify(base()), 'first.json');
+    const broken = { size: 10, text: () => Promise.reject(new Error('the file was changed on disk')) } as unknown as Blob;
+    expect(await b.files.loadTextAsync(broken, 'gone.json')).toEqual(['gone.json: (root): could not be read (the file was changed on disk)']);
+    expect(b.store.source).toBe('first.json');
   });
 });

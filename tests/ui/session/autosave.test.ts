@@ -3,7 +3,7 @@ import { parseScene, serializeScene } from '../../../src/scene';
 import { Autosaver, type AutosaveStatus } from '../../../src/ui/session/autosave';
 import { keyPose, poseObject, removeKey, setFps, setObjectMode, setPlayback, setSceneMode } from '../../../src/ui/session/edits';
 import { readPlayback } from '../../../src/ui/session/playfields';
-import { restoreSession } from '../../../src/ui/session/restore';
+import { restoreSession, restoreStored } from '../../../src/ui/session/restore';
 import { SessionStore } from '../../../src/ui/session/store';
 import { MemoryStore } from './fakestore';
 
@@ -316,5 +316,37 @@ describe('playback edits through the autosave', () => {
     const r = restoreSession(stored);
     expect(r.ok).toBe(false);
     if (!r.ok) expect(r.message).toBe('the autosave record "scene" is damaged: loop must be one of loop, once, ping-pong');
+  });
+});
+
+describe('a base stored as a Blob', () => {
+  it('is written as the same Blob (no copy) and restores like a string base', async () => {
+    const records = new MemoryStore();
+    const store = new SessionStore();
+    new Autosaver(records, 'tab-1', store, { delayMs: 100, now: () => 1000 });
+    const r = parseScene(TEXT, 'saved.json');
+    if (!r.ok) throw new Error('fixture');
+    const blob = new Blob([TEXT], { type: 'application/json' });
+    const puts: unknown[] = [];
+    const write = records.write.bind(records);
+    records.write = (session, batch) => (puts.push(batch.puts.get('base')), write(session, batch));
+    store.install(r.scene, 'saved.json', { text: blob, frame: 5 });
+    await vi.advanceTimersByTimeAsync(100);
+    expect(puts).toEqual([blob]);
+    const stored = records.sessions.get('tab-1')!;
+    expect(stored.get('base')).toBeInstanceOf(Blob);
+    vi.useRealTimers();
+    const back = await restoreStored(new Map(stored));
+    expect(back.ok && serializeScene(back.session.scene)).toBe(serializeScene(r.scene));
+    expect(back.ok && back.session.frame).toBe(5);
+    const old = new Map(stored).set('base', TEXT); // a record of an older build: a string
+    const again = await restoreStored(old);
+    expect(again.ok && serializeScene(again.session.scene)).toBe(serializeScene(r.scene));
+  });
+
+  it('that cannot be read makes the restore reject (the keeper reports it)', async () => {
+    const records = new Map<string, unknown>([['meta', { session: 'tab-1' }], ['base', { text: () => Promise.reject(new Error('gone')) }]]);
+    Object.setPrototypeOf(records.get('base'), Blob.prototype);
+    await expect(restoreStored(records)).rejects.toThrow('gone');
   });
 });

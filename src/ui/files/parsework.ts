@@ -1,0 +1,26 @@
+// The parse worker's whole job as a function (parse.worker.ts posts what it
+// returns; tests call it directly): read the request's text (a string, or a
+// Blob such as the chosen File, decoded here so the page never holds the
+// string), validate it (scene/wire.ts parseReply) and, for a string request,
+// hand back the text as a Blob for the autosave's base record, so the page
+// never copies or encodes megabytes of text in one task.
+// Invariants: never throws (a Blob that cannot be read is an error at the
+// root); the reply's typed arrays are in `transfer`.
+// Cost: O(text) on the worker's thread.
+import { parseReply } from '../../scene/wire';
+import type { ParseReply, ParseRequest } from './parser';
+
+/** The reply to one request, and the buffers to transfer with it. */
+export async function answer(req: ParseRequest): Promise<{ reply: ParseReply; transfer: Transferable[] }> {
+  const { id, text, name } = req;
+  let source: string;
+  try {
+    source = typeof text === 'string' ? text : await text.text();
+  } catch (err) {
+    return { reply: { id, ok: false, errors: [{ path: '(root)', message: `could not be read (${err instanceof Error ? err.message : String(err)})` }] }, transfer: [] };
+  }
+  const r = parseReply(source, name);
+  if (!r.reply.ok) return { reply: { id, ...r.reply }, transfer: [] };
+  const base = typeof text === 'string' ? new Blob([text], { type: 'application/json' }) : undefined;
+  return { reply: { id, ...r.reply, base }, transfer: r.transfer };
+}
