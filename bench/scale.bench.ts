@@ -14,7 +14,9 @@
 //   GC before each, one page playing at a time;
 // - interactions: `n`, Ctrl+Z, a click in the outliner, a wheel scroll of the
 //   outliner: main-thread CPU from the input to two frames later and its
-//   longest task, and wall time (handler plus next frame callback, longest long task).
+//   longest task; of it, the input handlers' own CPU (EventDispatch), the
+//   costliest frame callback and style + layout + paint, apart; and wall time
+//   (handler plus next frame callback, longest long task).
 // Invariants: the scene is generated here (no file is read from public/ or
 // outside the repository); both pages load the same file; never a pass/fail test.
 // Cost: two vite builds, one preview server, ~2-4 minutes of Chromium.
@@ -224,7 +226,14 @@ interface TraceCpu {
   /** Every top-level task's thread time, µs, and the longest one. */
   taskUs: number;
   longestTaskUs: number;
+  /** Input event dispatch (EventDispatch: the handlers' own work), µs, and the longest FireAnimationFrame, µs. */
+  inputUs: number;
+  longestFrameUs: number;
+  /** Style, layout and paint (UpdateLayoutTree, Layout, PrePaint, Paint, Layerize), µs. */
+  renderUs: number;
 }
+
+const RENDER_EVENTS = new Set(['UpdateLayoutTree', 'Layout', 'PrePaint', 'Paint', 'Layerize']);
 
 function traceCpu(json: string): TraceCpu {
   const all = (JSON.parse(json) as TraceFile).traceEvents;
@@ -237,13 +246,16 @@ function traceCpu(json: string): TraceCpu {
     if (e.ph === 'X' && isTask(e) && mains.has(key)) perThread.set(key, (perThread.get(key) ?? 0) + cpu(e));
   }
   const thread = [...perThread].sort((a, b) => b[1] - a[1])[0]?.[0] ?? '';
-  const out: TraceCpu = { frames: 0, frameUs: 0, taskUs: 0, longestTaskUs: 0 };
+  const out: TraceCpu = { frames: 0, frameUs: 0, taskUs: 0, longestTaskUs: 0, inputUs: 0, longestFrameUs: 0, renderUs: 0 };
   for (const e of all) {
     if (e.ph !== 'X' || `${e.pid}:${e.tid}` !== thread) continue;
     if (e.name === 'FireAnimationFrame') {
       out.frames++;
       out.frameUs += cpu(e);
-    } else if (isTask(e)) {
+      out.longestFrameUs = Math.max(out.longestFrameUs, cpu(e));
+    } else if (e.name === 'EventDispatch') out.inputUs += cpu(e);
+    else if (RENDER_EVENTS.has(e.name)) out.renderUs += cpu(e);
+    else if (isTask(e)) {
       out.taskUs += cpu(e);
       out.longestTaskUs = Math.max(out.longestTaskUs, cpu(e));
     }
@@ -285,6 +297,10 @@ interface Interaction {
   /** Main-thread CPU of every task from the input to two frames later, and of the longest one. */
   cpuMs?: number;
   longestTaskCpuMs?: number;
+  /** Of that: the input handlers' own CPU (every EventDispatch), the costliest frame callback's, and style + layout + paint. */
+  handlerCpuMs?: number;
+  frameCpuMs?: number;
+  renderCpuMs?: number;
 }
 
 /**
@@ -310,7 +326,10 @@ async function interaction(browser: Browser, page: Page, type: string, act: () =
     done({ ms: (end - ia.t0) + (next ? next[1] : 0), longestTaskMs: Math.max(0, ...tasks.map(([, d]) => d)) });
   })))`)) as Interaction;
   const trace = traceCpu((await browser.stopTracing()).toString('utf8'));
-  return { ...r, cpuMs: trace.taskUs / 1000, longestTaskCpuMs: trace.longestTaskUs / 1000 };
+  return {
+    ...r, cpuMs: trace.taskUs / 1000, longestTaskCpuMs: trace.longestTaskUs / 1000,
+    handlerCpuMs: trace.inputUs / 1000, frameCpuMs: trace.longestFrameUs / 1000, renderCpuMs: trace.renderUs / 1000,
+  };
 }
 
 interface Studio extends Opened {
@@ -410,11 +429,15 @@ export async function run(): Promise<BenchReport> {
         { measure: 'playback: frame callbacks, wall clock per frame (ms)', studio: main, 'three.js': threeMain },
         { measure: 'playback: main-thread task wall time per frame (ms)', studio: task, 'three.js': threeTask },
         { measure: 'playback: rAF interval (ms)', studio: interval, 'three.js': threeInterval },
-        ...(['key', 'undo', 'select', 'scroll'] as const).map((k) => ({
+        ...(['key', 'undo', 'select', 'scroll'] as const).flatMap((k) => [{
           measure: `${LABELS[k]}: CPU ms (longest task CPU) / wall ms (longest long task)`,
           studio: `${fmt(ia[k].cpuMs)} (${fmt(ia[k].longestTaskCpuMs)}) / ${fmt(ia[k].ms)} (${fmt(ia[k].longestTaskMs)})`,
           'three.js': '',
-        })),
+        }, {
+          measure: `${LABELS[k]}: CPU ms of the handlers / the next frame callback / style+layout+paint`,
+          studio: `${fmt(ia[k].handlerCpuMs)} / ${fmt(ia[k].frameCpuMs)} / ${fmt(ia[k].renderCpuMs)}`,
+          'three.js': '',
+        }]),
       ],
       notes: [
         `frame callback CPU ratio three.js / studio = ${(threeCpu / cpu).toFixed(2)} (goal >= 3; medians of ${ROUNDS} interleaved rounds of ${FRAMES} frames, GC before each; per round ${ratios.map((r) => r.toFixed(2)).join(', ')})`,
@@ -428,6 +451,8 @@ export async function run(): Promise<BenchReport> {
           frameWallMs: main, threeFrameWallMs: threeMain,
           openCpuMs: studio.openCpuMs, longestTaskCpuMs: studio.longestTaskCpuMs,
           keyMs: ia.key.cpuMs, undoMs: ia.undo.cpuMs, selectMs: ia.select.cpuMs, scrollMs: ia.scroll.cpuMs,
+          keyHandlerMs: ia.key.handlerCpuMs, undoHandlerMs: ia.undo.handlerCpuMs, selectHandlerMs: ia.select.handlerCpuMs, scrollHandlerMs: ia.scroll.handlerCpuMs,
+          selectFrameMs: ia.select.frameCpuMs, scrollFrameMs: ia.scroll.frameCpuMs,
           keyWallMs: ia.key.ms,
         },
       },

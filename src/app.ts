@@ -255,6 +255,13 @@ export class Studio implements ActionHost {
     const s = this.store.session;
     if (!s) return;
     const e = s.engine;
+    // Measure the canvas first, while the layout is clean (the panels below write to the DOM).
+    const canvas = this.layout.canvas;
+    if (this.renderer.needsRedraw() || canvas.clientWidth !== this.width || canvas.clientHeight !== this.height) {
+      this.width = canvas.clientWidth;
+      this.height = canvas.clientHeight;
+      this.dirty = true;
+    }
     this.transport.advance();
     if (this.fly.active() || this.flying) {
       this.flying = this.fly.apply(now, this.keySink);
@@ -266,12 +273,6 @@ export class Studio implements ActionHost {
       this.rigVersion = this.rig.version;
       this.dirty = true;
       this.viewBar.setCamera(this.rig.cameraName);
-    }
-    const canvas = this.layout.canvas;
-    if (this.renderer.needsRedraw() || canvas.clientWidth !== this.width || canvas.clientHeight !== this.height) {
-      this.width = canvas.clientWidth;
-      this.height = canvas.clientHeight;
-      this.dirty = true;
     }
     this.panels.live();
     if (this.dirty) this.redraw();

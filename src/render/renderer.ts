@@ -3,7 +3,8 @@
 // renderer only reports when it must (`needsRedraw`: resized or restored).
 // Invariants: the context is created with antialias and preserveDrawingBuffer
 // (tests read pixels back) and an opaque drawing buffer; the canvas's drawing
-// buffer is sized from clientWidth x devicePixelRatio at render time; GL
+// buffer is sized from clientWidth x devicePixelRatio, measured by resize()
+// (the app calls it at the start of a frame, before any DOM write); GL
 // resources live in one Gpu object that is dropped on webglcontextlost and
 // rebuilt from the retained mesh maps on webglcontextrestored; nothing is hung
 // on the GL context. Cost per frame: see painter.ts; render() allocates nothing.
@@ -58,6 +59,9 @@ export class Renderer {
   private readonly scratch = new PaneScratch();
   private readonly rect: DeviceRect = { x: 0, y: 0, width: 0, height: 0, scissorX: 0, scissorY: 0, scissorWidth: 0, scissorHeight: 0 };
   private dirty = true;
+  /** The canvas's CSS size as last measured by resize() (-1: never measured). */
+  private cssWidth = -1;
+  private cssHeight = -1;
   /** The export target, loaded on first use (loadOffscreen): only exports need it. */
   private offscreen: OffscreenTarget | null = null;
   private readonly lost = (e: Event) => {
@@ -102,13 +106,16 @@ export class Renderer {
   }
 
   /**
-   * Sizes the drawing buffer to clientWidth x devicePixelRatio (at least 1 x 1).
-   * Returns true when the size changed.
+   * Measures the canvas (clientWidth, clientHeight: a layout read, so call it
+   * before the frame writes to the DOM) and sizes the drawing buffer to that x
+   * devicePixelRatio (at least 1 x 1). Returns true when the size changed.
    */
   resize(): boolean {
     const ratio = globalThis.devicePixelRatio || 1;
-    const width = Math.max(1, Math.round(this.canvas.clientWidth * ratio));
-    const height = Math.max(1, Math.round(this.canvas.clientHeight * ratio));
+    this.cssWidth = this.canvas.clientWidth;
+    this.cssHeight = this.canvas.clientHeight;
+    const width = Math.max(1, Math.round(this.cssWidth * ratio));
+    const height = Math.max(1, Math.round(this.cssHeight * ratio));
     if (width === this.canvas.width && height === this.canvas.height) return false;
     this.canvas.width = width;
     this.canvas.height = height;
@@ -116,16 +123,20 @@ export class Renderer {
     return true;
   }
 
-  /** Whether the next frame must be drawn even if nothing in the scene changed (resize, restore, new meshes). */
+  /** Whether the next frame must be drawn even if nothing in the scene changed (resize, restore, new meshes); measures the canvas (resize). */
   needsRedraw(): boolean {
     this.resize();
     return this.dirty && this.gpu !== null;
   }
 
-  /** Draws every pane of `frame`. */
+  /**
+   * Draws every pane of `frame` at the size the last resize() or needsRedraw()
+   * measured (measuring here only the first time), so drawing after the UI
+   * wrote to the DOM forces no layout.
+   */
   render(frame: FrameDesc): void {
     const start = performance.now();
-    this.resize();
+    if (this.cssWidth < 0) this.resize();
     const gpu = this.gpu;
     if (!gpu) return;
     const s = this.scratch;
@@ -229,10 +240,9 @@ export class Renderer {
    */
   private clearUncovered(frame: FrameDesc): void {
     const panes = frame.panes;
-    const c = this.canvas;
     if (panes.length === 1) {
       const v = panes[0].viewport;
-      if (v.x <= 0 && v.y <= 0 && v.x + v.width >= c.clientWidth && v.y + v.height >= c.clientHeight) return;
+      if (v.x <= 0 && v.y <= 0 && v.x + v.width >= this.cssWidth && v.y + v.height >= this.cssHeight) return;
     }
     const gl = this.gl;
     const bg = panes.length > 0 ? panes[0].background : null;
@@ -243,7 +253,7 @@ export class Renderer {
 
   /** Device pixels per CSS pixel, from the actual drawing-buffer size. */
   private pixelRatio(): number {
-    const w = this.canvas.clientWidth;
+    const w = this.cssWidth;
     return w > 0 ? this.canvas.width / w : globalThis.devicePixelRatio || 1;
   }
 

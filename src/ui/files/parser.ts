@@ -9,7 +9,7 @@
 // to start or crashes) the text is parsed here by parseScene, so the outcome
 // never depends on the worker; nothing here touches the session; one worker
 // serves every request (ids match replies).
-// Cost: O(text) on the worker plus O(keys) here in slices of SLICE_OBJECTS objects.
+// Cost: O(text) on the worker plus O(keys) here, in tasks of about TASK_MS.
 import { parseScene, type Scene, type SceneError } from '../../scene';
 import { fromWire, type SceneWire } from '../../scene/wire';
 
@@ -33,11 +33,15 @@ export type ParseReply =
 export type ParseOutcome = { ok: true; scene: Scene; base: string | Blob } | { ok: false; errors: SceneError[] };
 
 /**
- * Objects rebuilt between two yields. Packing a key (its polar decomposition)
- * costs several µs on the main thread, so 100 objects of 20 keys stay near
- * 10-40 ms per task on a loaded 2-core machine.
+ * Objects rebuilt between two looks at the clock. An object's timeline adopts
+ * views of the wire's arrays (the worker packed the keys), so a slice is
+ * cheap; the page yields only
+ * once TASK_MS have passed since the last yield (a time budget, not a fixed
+ * count: 10,000 objects take a handful of tasks, not 100 round trips).
  */
-const SLICE_OBJECTS = 100;
+const SLICE_OBJECTS = 250;
+/** Main-thread time per task while rebuilding, ms (well under a 50 ms long task). */
+const TASK_MS = 12;
 
 let worker: Worker | null = null;
 let nextId = 1;
@@ -57,7 +61,17 @@ export async function parseSceneText(text: string | Blob, name: string): Promise
 /** The outcome a reply to a request for `text` carries; the scene rebuilt in slices, awaiting `pause` between them. */
 export async function readReply(reply: ParseReply, pause: () => Promise<void>, text: string | Blob): Promise<ParseOutcome> {
   if (!reply.ok) return { ok: false, errors: reply.errors };
-  return { ok: true, scene: await fromWire(reply.wire, pause, SLICE_OBJECTS), base: reply.base ?? text };
+  return { ok: true, scene: await fromWire(reply.wire, budgeted(pause), SLICE_OBJECTS), base: reply.base ?? text };
+}
+
+/** `pause`, but only once TASK_MS have passed since the last one (else at once). */
+function budgeted(pause: () => Promise<void>): () => Promise<void> {
+  let since = performance.now();
+  return async () => {
+    if (performance.now() - since < TASK_MS) return;
+    await pause();
+    since = performance.now();
+  };
 }
 
 /**

@@ -105,11 +105,13 @@ export class InspectorFields {
     for (let i = 0; i < 16; i++) this.put(`m${i}`, this.shown[i]);
   }
 
+  /** Writes a field only when its text changes (playback refills every frame; an unchanged write would still dirty the layout). */
   private put(id: string, v: number): void {
     const input = this.inputs.get(id)!;
     if (document.activeElement === input) return;
-    input.value = formatNumber(v, id[0] === 'r' ? 3 : 4);
-    input.removeAttribute('aria-invalid');
+    const text = formatNumber(v, id[0] === 'r' ? 3 : 4);
+    if (input.value !== text) input.value = text;
+    if (input.hasAttribute('aria-invalid')) input.removeAttribute('aria-invalid');
   }
 
   private onField(input: HTMLInputElement): void {
