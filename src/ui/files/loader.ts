@@ -18,12 +18,6 @@ export const DEFAULT_SCENE = 'scenes/robot.json';
 /** Examples known to ship in public/scenes/, used when there is no index. */
 export const KNOWN_EXAMPLES: readonly Example[] = [{ label: 'Robot', url: DEFAULT_SCENE }];
 
-/** The text at `url`, or an error message. */
-export async function fetchText(url: string): Promise<{ ok: true; text: string } | { ok: false; message: string }> {
-  const r = await fetchBlob(url);
-  return r.ok ? { ok: true, text: await r.blob.text() } : r;
-}
-
 /** The body at `url` as a Blob (never decoded here), or an error message. */
 export async function fetchBlob(url: string): Promise<{ ok: true; blob: Blob } | { ok: false; message: string }> {
   try {
@@ -43,10 +37,10 @@ export async function fetchBlob(url: string): Promise<{ ok: true; blob: Blob } |
  * `{ "file": "robot.json", "name": "Robot" }` (or of file names), else the known list.
  */
 export async function listExamples(): Promise<readonly Example[]> {
-  const r = await fetchText('scenes/index.json');
+  const r = await fetchBlob('scenes/index.json');
   if (!r.ok) return KNOWN_EXAMPLES;
   try {
-    const list = parseIndex(JSON.parse(r.text));
+    const list = parseIndex(JSON.parse(await r.blob.text()));
     return list.length > 0 ? list : KNOWN_EXAMPLES;
   } catch {
     return KNOWN_EXAMPLES;
