@@ -34,6 +34,23 @@ async function makeStoreFailable(page: Page): Promise<void> {
   });
 }
 
+/** What kind of value the stored sessions' base records are ('blob', 'string', or a list when they differ). */
+function storedBase(page: Page): Promise<string> {
+  return page.evaluate(() => new Promise<string>((done, fail) => {
+    const open = indexedDB.open('inbetween');
+    open.onerror = () => fail(open.error);
+    open.onsuccess = () => {
+      const store = open.result.transaction('records').objectStore('records');
+      const keys = store.getAllKeys(), values = store.getAll();
+      values.onsuccess = () => {
+        const kinds = new Set(values.result.filter((_, i) => (keys.result[i] as string[])[1] === 'base').map((v) => (v instanceof Blob ? 'blob' : typeof v)));
+        open.result.close();
+        done([...kinds].join(','));
+      };
+    };
+  }));
+}
+
 async function openBig(page: Page, text: string, path: string): Promise<void> {
   mkdirSync(dirname(path), { recursive: true });
   writeFileSync(path, text);
@@ -55,6 +72,7 @@ for (const [objects, keys, mb] of [[400, 130, 7], [400, 1100, 60]] as const) {
     await page.keyboard.press('n');
     await expect(page.locator('[data-testid=keyframe-marker][data-frame="1"]')).toBeAttached();
     await autosaved(page);
+    expect(await storedBase(page)).toBe('blob'); // a big file's text is stored as a Blob, never copied on the page
     await page.reload();
     await waitReady(page, 120_000);
     await expect(page.getByTestId('scene-name')).toHaveText(`Big ${objects}x${keys}`);
