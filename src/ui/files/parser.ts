@@ -9,47 +9,69 @@
 // to start or crashes) the text is parsed here by parseScene, so the outcome
 // never depends on the worker; nothing here touches the session; one worker
 // serves every request (ids match replies).
-// Cost: O(text) on the worker plus O(keys) here in slices of SLICE_OBJECTS objects.
+// Cost: O(text) on the worker plus O(keys) here, in tasks of about TASK_MS.
 import { parseScene, type Scene, type SceneError } from '../../scene';
 import { fromWire, type SceneWire } from '../../scene/wire';
 
 /** A message to the worker. */
 export interface ParseRequest {
   readonly id: number;
-  readonly text: string;
+  /** The scene text, or a Blob of it (a chosen File, a fetched body) that the worker reads. */
+  readonly text: string | Blob;
   readonly name: string;
 }
 
 /** The worker's answer. */
 export type ParseReply =
-  | { readonly id: number; readonly ok: true; readonly wire: SceneWire }
+  | { readonly id: number; readonly ok: true; readonly wire: SceneWire; readonly base?: Blob }
   | { readonly id: number; readonly ok: false; readonly errors: SceneError[] };
 
-/** What a parse gives: the scene, or every problem found. */
-export type ParseOutcome = { ok: true; scene: Scene } | { ok: false; errors: SceneError[] };
+/**
+ * What a parse gives: the scene and its text for the autosave's base record
+ * (a Blob unless the text was parsed here from a string), or every problem found.
+ */
+export type ParseOutcome = { ok: true; scene: Scene; base: string | Blob } | { ok: false; errors: SceneError[] };
 
 /**
- * Objects rebuilt between two yields. Packing a key (its polar decomposition)
- * costs several µs on the main thread, so 100 objects of 20 keys stay near
- * 10-40 ms per task on a loaded 2-core machine.
+ * Objects rebuilt between two looks at the clock. An object's timeline adopts
+ * views of the wire's arrays (the worker packed the keys), so a slice is
+ * cheap; the page yields only
+ * once TASK_MS have passed since the last yield (a time budget, not a fixed
+ * count: 10,000 objects take a handful of tasks, not 100 round trips).
  */
-const SLICE_OBJECTS = 100;
+const SLICE_OBJECTS = 250;
+/** Main-thread time per task while rebuilding, ms (well under a 50 ms long task). */
+const TASK_MS = 12;
 
 let worker: Worker | null = null;
 let nextId = 1;
 const waiting = new Map<number, (reply: ParseReply | null) => void>();
 
 /** Parses scene text like parseScene, on the worker when one can run (else here, synchronously). */
-export async function parseSceneText(text: string, name: string): Promise<ParseOutcome> {
+export async function parseSceneText(text: string | Blob, name: string): Promise<ParseOutcome> {
   const reply = await ask(text, name);
-  if (!reply) return parseScene(text, name);
-  return readReply(reply, yieldToPage);
+  if (!reply) {
+    const own = typeof text === 'string' ? text : await text.text();
+    const r = parseScene(own, name);
+    return r.ok ? { ...r, base: text } : r;
+  }
+  return readReply(reply, yieldToPage, text);
 }
 
-/** The outcome a reply carries; the scene rebuilt in slices, awaiting `pause` between them. */
-export async function readReply(reply: ParseReply, pause: () => Promise<void>): Promise<ParseOutcome> {
+/** The outcome a reply to a request for `text` carries; the scene rebuilt in slices, awaiting `pause` between them. */
+export async function readReply(reply: ParseReply, pause: () => Promise<void>, text: string | Blob): Promise<ParseOutcome> {
   if (!reply.ok) return { ok: false, errors: reply.errors };
-  return { ok: true, scene: await fromWire(reply.wire, pause, SLICE_OBJECTS) };
+  return { ok: true, scene: await fromWire(reply.wire, budgeted(pause), SLICE_OBJECTS), base: reply.base ?? text };
+}
+
+/** `pause`, but only once TASK_MS have passed since the last one (else at once). */
+function budgeted(pause: () => Promise<void>): () => Promise<void> {
+  let since = performance.now();
+  return async () => {
+    if (performance.now() - since < TASK_MS) return;
+    await pause();
+    since = performance.now();
+  };
 }
 
 /**
@@ -69,7 +91,7 @@ export function yieldToPage(): Promise<void> {
 }
 
 /** The worker's reply, or null when no worker could answer. */
-function ask(text: string, name: string): Promise<ParseReply | null> {
+function ask(text: string | Blob, name: string): Promise<ParseReply | null> {
   const w = getWorker();
   if (!w) return Promise.resolve(null);
   const id = nextId++;
