@@ -152,6 +152,21 @@ export const OVERSHOOT_KERNELS: Readonly<Record<Mode, Kernel>> = {
 };
 
 /**
+ * KERNELS[mode] (OVERSHOOT_KERNELS[mode] when `over`) on the segment, as
+ * direct calls: the per-frame path. A table lookup keyed by the mode string
+ * is a megamorphic keyed load plus an indirect call per object; comparing
+ * the mode with constants (pointer compares for the literals MODES holds)
+ * costs less and lets the JIT inline the kernel. Same numbers either way.
+ */
+export function runKernel(out: Float64Array, d: Float64Array, seg: Segment, mode: Mode, over: boolean): void {
+  if (mode === 'polar-slerp') polarSlerp(out, d, seg);
+  else if (mode === 'linear-matrix') linearMatrix(out, d, seg);
+  else if (mode !== 'catmull-rom') step(out, d, seg);
+  else if (over) catmullRomOvershoot(out, d, seg);
+  else catmullRom(out, d, seg);
+}
+
+/**
  * Slerp at seg.t between the fixed unit quaternions at d[qa..] and d[qb..],
  * with the angle and 1/sin of it precomputed at d[arc], d[arc + 1]; a
  * normalised lerp when the angle is tiny. No flip: keys are sign-aligned.

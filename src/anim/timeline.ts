@@ -17,7 +17,7 @@
 // Newton steps), then one small kernel per mode; no allocation.
 import type { Mode } from './mode';
 import { M, STRIDE, packKeys, packMemo } from './keys';
-import { KERNELS, OVERSHOOT_KERNELS, type Segment } from './kernels';
+import { type Segment, runKernel } from './kernels';
 import { type Ease, EASE_BEZIER, EASE_HOLD, EASE_STRIDE, packEases, toEase } from './ease';
 import { bezierEaseAt } from '../math';
 
@@ -45,8 +45,7 @@ export interface Key {
 }
 
 /** Bound once: under Node's CommonJS transform each call through an import binding is a getter call. */
-const kernels = KERNELS;
-const overshoot = OVERSHOOT_KERNELS;
+const run = runKernel;
 const ease = bezierEaseAt;
 const segment: Segment = { a: 0, b: 0, h: 0, t: 0 };
 const at: FrameRef = { frame: 0 };
@@ -262,26 +261,25 @@ export class Timeline {
     if (!(frame > frames[0])) return this.hold(out, 0);
     if (frame >= frames[last]) return this.hold(out, last);
     const k = this.locate(ref);
-    if (frame === frames[k]) return this.hold(out, k);
-    segment.a = k * STRIDE;
-    segment.b = segment.a + STRIDE;
-    segment.h = frames[k + 1] - frames[k];
-    segment.t = (frame - frames[k]) / segment.h;
-    if (this.anyEase && mode !== 'step') return this.evaluateEased(out, k, mode);
-    kernels[mode](out, this.data, segment);
-    this.heldKey = mode === 'step' ? k : -1;
-    return out;
-  }
-
-  /** The segment leaving key k (set up in `segment`) under key k's ease. */
-  private evaluateEased(out: Float64Array, k: number, mode: Mode): Float64Array {
-    const e = this.easeData;
-    const o = k * EASE_STRIDE;
-    const kind = e[o];
-    if (kind === EASE_HOLD) return this.hold(out, k);
-    if (kind === EASE_BEZIER) ease(segment, e, o + 1);
-    const t = segment.t;
-    (t >= 0 && t <= 1 ? kernels : overshoot)[mode](out, this.data, segment);
+    // step holds the segment's first key: its matrix, copied as the step kernel would.
+    if (frame === frames[k] || mode === 'step') return this.hold(out, k);
+    const seg = segment;
+    seg.a = k * STRIDE;
+    seg.b = seg.a + STRIDE;
+    seg.h = frames[k + 1] - frames[k];
+    seg.t = (frame - frames[k]) / seg.h;
+    let over = false;
+    if (this.anyEase) {
+      const e = this.easeData;
+      const o = k * EASE_STRIDE;
+      const kind = e[o];
+      if (kind === EASE_HOLD) return this.hold(out, k);
+      if (kind === EASE_BEZIER) {
+        ease(seg, e, o + 1);
+        over = !(seg.t >= 0 && seg.t <= 1);
+      }
+    }
+    run(out, this.data, seg, mode, over);
     this.heldKey = -1;
     return out;
   }
