@@ -10,10 +10,12 @@
 // Reports ns per object per frame (best of interleaved rounds, each loop
 // timed in process CPU time after a full GC, so other processes' load and
 // garbage from the previous loop do not land on it), the three.js ratio as
-// the median of the per-round ratios (with its range), the cost per object
+// the median of per-round ratios (with its range) from paired rounds in which
+// the two loops alternate in short chunks (pairedRatios), the cost per object
 // for 10 to 10,000 keys per timeline (the goal: flat, at most 1.3x), and bytes
 // allocated per frame (V8's sampling heap profiler; the goal is 0).
 import { Session } from 'node:inspector';
+import { availableParallelism, loadavg } from 'node:os';
 import { setFlagsFromString } from 'node:v8';
 import { runInNewContext } from 'node:vm';
 import * as THREE from 'three';
@@ -143,6 +145,37 @@ function measureAll(loops: Loop[], objects: number[] = loops.map(() => OBJECTS),
   }));
 }
 
+/** Chunks per paired round, and frames per chunk. */
+const PAIR_CHUNKS = 20;
+const PAIR_FRAMES = 100;
+
+/**
+ * Per-round ratios of loop b's CPU time to loop a's, the two timed in
+ * alternating chunks of PAIR_FRAMES frames (PAIR_CHUNKS of each per round,
+ * a GC before each round): both loops see the same load within tens of
+ * milliseconds, so a burst of other work or a slower core moves both, and
+ * the ratio stays put where separately timed rounds (seconds apart) swing.
+ */
+function pairedRatios(a: Loop, b: Loop): number[] {
+  const ratios: number[] = [];
+  for (let r = 0; r < ROUNDS; r++) {
+    collect();
+    let ta = 0;
+    let tb = 0;
+    for (let c = 0; c < PAIR_CHUNKS; c++) {
+      const k0 = (r * PAIR_CHUNKS + c) * PAIR_FRAMES;
+      let t0 = cpuNs();
+      for (let k = k0; k < k0 + PAIR_FRAMES; k++) a(k);
+      ta += cpuNs() - t0;
+      t0 = cpuNs();
+      for (let k = k0; k < k0 + PAIR_FRAMES; k++) b(k);
+      tb += cpuNs() - t0;
+    }
+    ratios.push(tb / ta);
+  }
+  return ratios;
+}
+
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
 /** Objects and key counts of the flatness rows (20 objects so 10,000 keys each stays small). */
@@ -220,6 +253,7 @@ function sampledWindow(loop: Loop, frames: number): void {
 
 /** Runs the benchmark. */
 export async function run(): Promise<BenchReport> {
+  const loadBefore = loadavg()[0];
   const all = poses(random(42));
   const engine = buildEngine(all);
   const easedEngine = buildEngine(all, true);
@@ -251,7 +285,7 @@ export async function run(): Promise<BenchReport> {
   rows.push({ engine: 'three.js AnimationMixer', mode: 'linear + slerp', 'ns/object': t.nsPerObject, 'bytes/frame': t.bytesPerFrame, 'eased / linear': '' });
   const threeRatio = round(t.nsPerObject / modes['polar-slerp'].nsPerObject);
   const polar = MODES.indexOf('polar-slerp');
-  const perRound = t.rounds.map((ns, r) => ns / results[polar].rounds[r]);
+  const perRound = pairedRatios(loops[polar], loops[2 * MODES.length]);
   const threeRatioMedian = round(median(perRound));
   const threeRatioRange = [round(Math.min(...perRound)), round(Math.max(...perRound))];
   const flat = flatness(random(7));
@@ -264,12 +298,13 @@ export async function run(): Promise<BenchReport> {
     title: `Engine: ${OBJECTS} objects x ${KEYS} keys, local + world matrices per frame (${FRAMES} frames)`,
     rows,
     notes: [
-      `three.js ratio (our polar-slerp speed / three.js speed): best rounds ${threeRatio}x; median of ${ROUNDS} per-round ratios ${threeRatioMedian}x (range ${threeRatioRange[0]}x to ${threeRatioRange[1]}x)`,
+      `three.js ratio (our polar-slerp speed / three.js speed): best rounds ${threeRatio}x; median of ${ROUNDS} paired rounds (the two loops alternating in ${PAIR_CHUNKS} chunks of ${PAIR_FRAMES} frames) ${threeRatioMedian}x (range ${threeRatioRange[0]}x to ${threeRatioRange[1]}x)`,
       `keys per timeline, 10 to 10,000: slowest / fastest ns/object = ${flatRatio}x (goal <= 1.3x)`,
       `eased: keys cycle through ${EASES.map((e) => JSON.stringify(e)).join(', ')}; step ignores eases; the goal is eased / linear <= 1.2x`,
+      `load average (1 min) ${round(loadBefore)} at the start, ${round(loadavg()[0])} at the end, on ${availableParallelism()} cores`,
       `ns/object: best of ${ROUNDS} interleaved rounds in process CPU time, a full GC before each; bytes/frame: all allocations in the frame loop (sampling heap profiler, 2,000 frames)`,
     ],
-    json: { threeRatio, threeRatioMedian, threeRatioRange, flatKeys: Object.fromEntries(FLAT_KEYS.map((k, j) => [k, round(flat[j].nsPerObject)])), flatRatio, modes, eased, three: { nsPerObject: round(t.nsPerObject), bytesPerFrame: t.bytesPerFrame } },
+    json: { loadAverage: [round(loadBefore), round(loadavg()[0])], threeRatio, threeRatioMedian, threeRatioRange, flatKeys: Object.fromEntries(FLAT_KEYS.map((k, j) => [k, round(flat[j].nsPerObject)])), flatRatio, modes, eased, three: { nsPerObject: round(t.nsPerObject), bytesPerFrame: t.bytesPerFrame } },
   };
 }
 
