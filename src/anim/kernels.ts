@@ -1,4 +1,5 @@
-// The interpolation kernels, one per mode, in a table keyed by mode. Each
+// The interpolation kernels, one per mode, in a table keyed by mode (and
+// runKernel, the per-frame dispatch by direct calls). Each
 // fills `out` with the local matrix a fraction seg.t of the way through the
 // segment between the keys packed at d[seg.a..] and d[seg.b..] (keys.ts
 // layout); the timeline has already found the segment, applied the ease and
