@@ -9,6 +9,8 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { type Ease, Engine, MODES, type Mode, Timeline } from '../../src/anim';
+import { KERNELS, OVERSHOOT_KERNELS, runKernel } from '../../src/anim/kernels';
+import { STRIDE } from '../../src/anim/keys';
 import { EASED_SNAPSHOT, easedDigest, playbackDigest, random, randomMatrix } from './eased-digest';
 
 const snapshot = JSON.parse(readFileSync(EASED_SNAPSHOT, 'utf8')) as Record<'timelines' | 'playback', Record<Mode, string>>;
@@ -92,5 +94,21 @@ describe('a cached segment never changes a result', () => {
         expect(t.heldKey).toBe(first.heldKey);
       }
     }), { numRuns: 200 });
+  });
+});
+
+describe('runKernel', () => {
+  it('is KERNELS[mode] (OVERSHOOT_KERNELS[mode] when over) bit for bit, for any keys and parameter', () => {
+    fc.assert(fc.property(keysArb.filter((k) => k.length >= 2), fc.nat(), fc.double({ min: -1, max: 2, noNaN: true }), modeArb, (keys, at, t, mode) => {
+      const d = new Timeline(keys).packedData();
+      const k = at % (keys.length - 1);
+      const seg = { a: k * STRIDE, b: (k + 1) * STRIDE, h: keys[k + 1].frame - keys[k].frame, t };
+      const over = !(t >= 0 && t <= 1);
+      const got = new Float64Array(16);
+      const want = new Float64Array(16);
+      runKernel(got, d, seg, mode, over);
+      (over ? OVERSHOOT_KERNELS : KERNELS)[mode](want, d, { ...seg });
+      expect(bits(got)).toEqual(bits(want));
+    }), { numRuns: 400 });
   });
 });
