@@ -1,4 +1,5 @@
-// The interpolation kernels, one per mode, in a table keyed by mode. Each
+// The interpolation kernels, one per mode, in a table keyed by mode (and
+// runKernel, the per-frame dispatch by direct calls). Each
 // fills `out` with the local matrix a fraction seg.t of the way through the
 // segment between the keys packed at d[seg.a..] and d[seg.b..] (keys.ts
 // layout); the timeline has already found the segment, applied the ease and
@@ -150,6 +151,21 @@ export const OVERSHOOT_KERNELS: Readonly<Record<Mode, Kernel>> = {
   'polar-slerp': polarSlerp,
   'catmull-rom': catmullRomOvershoot,
 };
+
+/**
+ * KERNELS[mode] (OVERSHOOT_KERNELS[mode] when `over`) on the segment, as
+ * direct calls: the per-frame path. A table lookup keyed by the mode string
+ * is a megamorphic keyed load plus an indirect call per object; comparing
+ * the mode with constants (pointer compares for the literals MODES holds)
+ * costs less and lets the JIT inline the kernel. Same numbers either way.
+ */
+export function runKernel(out: Float64Array, d: Float64Array, seg: Segment, mode: Mode, over: boolean): void {
+  if (mode === 'polar-slerp') polarSlerp(out, d, seg);
+  else if (mode === 'linear-matrix') linearMatrix(out, d, seg);
+  else if (mode !== 'catmull-rom') step(out, d, seg);
+  else if (over) catmullRomOvershoot(out, d, seg);
+  else catmullRom(out, d, seg);
+}
 
 /**
  * Slerp at seg.t between the fixed unit quaternions at d[qa..] and d[qb..],
