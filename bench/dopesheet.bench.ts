@@ -2,19 +2,27 @@
 // one pointer move on a scene of 100 objects x 100 keys (10,000 keys), for
 // (a) a box selection over the whole sheet, rebuilt from the box on each move,
 // and (b) a drag of 1,000 selected keys (10 per object), rebuilt from the
-// press snapshot on each move: the key operation, the bulk timeline writes
-// (Timeline.replaceKeys, one per object) and the engine update that the next
-// frame's viewport preview needs. These run in Node through the same modules
-// the page uses (session/keyops.ts, panels/dopesheet/commands.ts's preview,
-// the anim Engine), without the DOM: the panel's DOM work per move is bounded
+// press on each move: the page's live preview (session/retimer.ts: plan
+// where the keys land, Timeline.retime per object, frames only) and the
+// engine update that the next frame's viewport preview needs; beside it the
+// press (freezing the timelines), the release (keyops' result from the
+// frozen keys and the one edit, recorded over what the preview shows) and
+// its undo / redo, and the earlier preview (keyops'
+// moveKeys + Timeline.replaceKeys per object, the memo repack) for
+// comparison. These run in Node through the same modules the page uses
+// (session/keyops.ts, session/retimer.ts, session/edits.ts, the anim
+// Engine), without the DOM: the panel's DOM work per move is bounded
 // by what is in view (the rows that fit, ~10, and their keys in the visible
 // frame span), not by the scene, so it is the same at 10,000 keys as at 100;
 // the scene-sized part is what is measured here. The peer row is the naive
 // approach: one Timeline.set / remove per moved key.
 // Time is process CPU time (user + system), so a loaded machine does not
 // inflate it. Never a pass/fail test.
+import { loadavg } from 'node:os';
 import { Engine, Timeline } from '../src/anim';
-import { boxSelect, moveKeys, type KeySnapshot } from '../src/ui/session/keyops';
+import { boxSelect, keyChanges, moveKeys, type KeySnapshot } from '../src/ui/session/keyops';
+import { RetimePreview } from '../src/ui/session/retimer';
+import { applyEdit, type Edit } from '../src/ui/session/edits';
 import type { BenchReport } from './report';
 
 const OBJECTS = 100;
@@ -46,9 +54,9 @@ function stats(times: number[]): { p50: number; p95: number; max: number } {
   return { p50: s[Math.floor(s.length * 0.5)], p95: s[Math.floor(s.length * 0.95)], max: s[s.length - 1] };
 }
 
-function timeMoves(step: (move: number) => void): { p50: number; p95: number; max: number } {
+function timeMoves(step: (move: number) => void, moves = MOVES): { p50: number; p95: number; max: number } {
   const times: number[] = [];
-  for (let m = 0; m < MOVES; m++) {
+  for (let m = 0; m < moves; m++) {
     const t0 = cpuMs();
     step(m);
     times.push(cpuMs() - t0);
@@ -66,7 +74,31 @@ export async function run(): Promise<BenchReport> {
   });
   const sel = new Map(order.map((i) => [i, new Set(Array.from({ length: 10 }, (_, k) => 3 * (40 + k)))]));
   const snap: KeySnapshot = new Map(order.map((i) => [i, timelines[i].keys()]));
+  const session = { scene: null as never, engine };
+  let live: RetimePreview | null = null;
+  const press = timeMoves(() => {
+    live = new RetimePreview((i) => timelines[i], sel);
+  }, 30);
   const drag = timeMoves((m) => {
+    live!.show({ kind: 'move', delta: (m % 7) - 3 || 1 });
+    engine.setFrame(120 + (m % 2) * 0.5);
+    engine.update();
+  });
+  let edit: Edit | null = null;
+  const release = timeMoves((m) => {
+    // commands.ts commitKeys(..., shown): the preview already shows the result; the edit is built and recorded
+    const snap = live!.snapshot();
+    edit = { label: 'move', frame: null, changes: keyChanges(snap, moveKeys(snap, sel, (m % 7) - 3 || 1).keys) };
+  }, 30);
+  live!.show({ kind: 'move', delta: 2 });
+  edit = { label: 'move', frame: null, changes: keyChanges(snap, moveKeys(snap, sel, 2).keys) };
+  const undo = timeMoves((m) => {
+    applyEdit(session, edit!, m % 2 === 0 ? 'undo' : 'redo');
+    engine.update();
+  }, 30);
+  live!.show(null);
+  engine.update();
+  const before = timeMoves((m) => {
     const r = moveKeys(snap, sel, (m % 7) - 3 || 1);
     for (const [i, keys] of r.keys) timelines[i].replaceKeys(keys);
     engine.setFrame(120 + (m % 2) * 0.5);
@@ -92,13 +124,18 @@ export async function run(): Promise<BenchReport> {
     title: `Dope sheet: ${OBJECTS} objects x ${KEYS} keys, CPU time per pointer move (${MOVES - 10} moves)`,
     rows: [
       row('box select (whole sheet, rebuilt from the box)', box),
-      row('drag 1,000 keys: moveKeys + replaceKeys + engine.update', drag),
+      row('drag 1,000 keys: live preview (plan + Timeline.retime) + engine.update', drag),
+      row('  press: freeze 100 timelines (once per drag, 20 runs)', press),
+      row('  release: snapshot + moveKeys + the edit (once per drag, 20 runs)', release),
+      row('  undo / redo of that edit + engine.update (20 runs)', undo),
+      row('  earlier preview: moveKeys + replaceKeys + engine.update', before),
       row('peer: same drag, one set/remove per key', naive),
     ],
     notes: [
-      `drag / peer (p50): ${(drag.p50 / Math.max(1e-6, naive.p50)).toFixed(2)}`,
+      `drag / peer (p50): ${(drag.p50 / Math.max(1e-6, naive.p50)).toFixed(2)}; drag / earlier preview (p50): ${(drag.p50 / Math.max(1e-6, before.p50)).toFixed(2)}`,
+      `load average (1 min) at the end: ${loadavg()[0].toFixed(2)}`,
       'DOM work per move is bounded by the rows and keys in view (not measured here; see the header).',
     ],
-    json: { dopesheet: { box, drag, naive } },
+    json: { dopesheet: { box, drag, press, release, undo, before, naive } },
   };
 }

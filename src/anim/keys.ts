@@ -84,26 +84,14 @@ export function packKeys(out: Float64Array, frames: readonly number[], matrices:
   }
   for (let k = 0; k < n; k++) {
     if (n === 1) {
-      data.fill(0, DT, QIN);
-      data.copyWithin(QIN, Q, Q + 4);
-      data.copyWithin(QOUT, Q, Q + 4);
+      packSingle(data);
       break;
     }
-    const prev = k > 0 ? k - 1 : k;
-    const next = k + 1 < n ? k + 1 : k;
-    const hPrev = k > 0 ? frames[k] - frames[prev] : frames[next] - frames[k];
-    const hNext = k + 1 < n ? frames[next] - frames[k] : hPrev;
-    const b = k * STRIDE;
     if (old > 0 && sameNeighbourhood(data, frames, k, n, old)) {
-      copyFields(data, b, match[k], DT, QOUT + 4);
+      copyFields(data, k * STRIDE, match[k], DT, QOUT + 4);
       continue;
     }
-    const a = prev * STRIDE, c = next * STRIDE;
-    put(data, b + DT, catmullRomTangent(t3, get(p3, data, a + T, 3), get(q3, data, b + T, 3), get(r3, data, c + T, 3), hPrev, hNext), 3);
-    put(data, b + DS, catmullRomTangent(t9, get(p9, data, a + S, 9), get(q9, data, b + S, 9), get(r9, data, c + S, 9), hPrev, hNext), 9);
-    squadControlPoints(qIn, qOut, get(p4, data, a + Q, 4), get(q4, data, b + Q, 4), get(r4, data, c + Q, 4), hPrev, hNext);
-    put(data, b + QIN, qIn, 4);
-    put(data, b + QOUT, qOut, 4);
+    packTangents(data, frames, k, n);
   }
   for (let k = 0; k + 1 < n; k++) {
     const b = k * STRIDE;
@@ -112,14 +100,45 @@ export function packKeys(out: Float64Array, frames: readonly number[], matrices:
       copyFields(data, b, match[k], ARC, ARC + 4);
       continue;
     }
-    arc(data, b + ARC, get(p4, data, b + Q, 4), get(q4, data, b + STRIDE + Q, 4));
-    arc(data, b + ARC + 2, get(p4, data, b + QOUT, 4), get(q4, data, b + STRIDE + QIN, 4));
+    packArc(data, k);
   }
   if (memo) {
     memo.flips = flipped!;
     memo.frames = new Float64Array(frames);
   }
   return data;
+}
+
+/** The tangents of a timeline of one key: none (zero), squad points its own quaternion. */
+export function packSingle(data: Float64Array): void {
+  data.fill(0, DT, QIN);
+  data.copyWithin(QIN, Q, Q + 4);
+  data.copyWithin(QOUT, Q, Q + 4);
+}
+
+/**
+ * Writes key k's Catmull-Rom tangents and squad points (DT..QOUT) of n >= 2
+ * keys from its neighbours' translation, aligned quaternion and stretch in
+ * `data` and the distances in `frames` (end keys: the duplicated-end rule).
+ */
+export function packTangents(data: Float64Array, frames: ArrayLike<number>, k: number, n: number): void {
+  const prev = k > 0 ? k - 1 : k;
+  const next = k + 1 < n ? k + 1 : k;
+  const hPrev = k > 0 ? frames[k] - frames[prev] : frames[next] - frames[k];
+  const hNext = k + 1 < n ? frames[next] - frames[k] : hPrev;
+  const a = prev * STRIDE, b = k * STRIDE, c = next * STRIDE;
+  put(data, b + DT, catmullRomTangent(t3, get(p3, data, a + T, 3), get(q3, data, b + T, 3), get(r3, data, c + T, 3), hPrev, hNext), 3);
+  put(data, b + DS, catmullRomTangent(t9, get(p9, data, a + S, 9), get(q9, data, b + S, 9), get(r9, data, c + S, 9), hPrev, hNext), 9);
+  squadControlPoints(qIn, qOut, get(p4, data, a + Q, 4), get(q4, data, b + Q, 4), get(r4, data, c + Q, 4), hPrev, hNext);
+  put(data, b + QIN, qIn, 4);
+  put(data, b + QOUT, qOut, 4);
+}
+
+/** Writes the slerp and squad arcs (ARC) of the segment leaving key k (k + 1 < keys). */
+export function packArc(data: Float64Array, k: number): void {
+  const b = k * STRIDE;
+  arc(data, b + ARC, get(p4, data, b + Q, 4), get(q4, data, b + STRIDE + Q, 4));
+  arc(data, b + ARC + 2, get(p4, data, b + QOUT, 4), get(q4, data, b + STRIDE + QIN, 4));
 }
 
 // Scratch vectors: packKeys copies fields in and out of them instead of
@@ -139,7 +158,7 @@ function put(data: Float64Array, o: number, v: Float64Array, size: number): void
 }
 
 /** quatAlign in place: negates the quaternion at data[o] when it points away from the previous key's (o - STRIDE); returns whether it did. */
-function align(data: Float64Array, o: number): boolean {
+export function align(data: Float64Array, o: number): boolean {
   const p = o - STRIDE;
   const x = data[o], y = data[o + 1], z = data[o + 2], w = data[o + 3];
   if (!(x * data[p] + y * data[p + 1] + z * data[p + 2] + w * data[p + 3] < 0)) return false;

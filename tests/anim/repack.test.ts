@@ -8,7 +8,8 @@
 // quaternion chain.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { MODES, Timeline, type KeyInput } from '../../src/anim';
+import { MODES, Timeline, type Ease, type KeyInput, type RetimeBase } from '../../src/anim';
+import { STRIDE } from '../../src/anim/keys';
 
 /** A rotation about a tilted axis by `deg`, a stretch and a translation; `mirror` flips x. */
 function matrix(deg: number, sx: number, tx: number, mirror: boolean): number[] {
@@ -97,3 +98,89 @@ describe('repacking after edits reuses the last packing exactly', () => {
     }
   });
 });
+
+// Timeline.retime (a dope-sheet drag's live preview, anim/retime.ts): any
+// subset of a frozen base's keys, in any order, at any increasing frames,
+// must pack to exactly the numbers of a fresh timeline of those keys, the
+// packed data bit for bit, and evaluate the same in every mode; retimes
+// from one base repeat, and ordinary edits after a retime repack exactly.
+const EASES: Ease[] = ['linear', 'linear', 'hold', 'ease-in', [0.3, -0.4, 0.6, 1.5]];
+const retimeKeyArb = fc.record({
+  frame: fc.integer({ min: -20, max: 60 }),
+  pose: fc.integer({ min: 0, max: 5 }),
+  deg: fc.oneof(fc.integer({ min: -400, max: 400 }), fc.constantFrom(0, 90, 180, -180, 360)), // 180: quaternion dots of exactly 0
+  ease: fc.nat(EASES.length - 1),
+});
+/** A retime: which base keys stay (indices, any order; picked mod the base size) and the gaps between their frames. */
+const retimeArb = fc.record({
+  picks: fc.array(fc.nat(40), { minLength: 1, maxLength: 16 }),
+  start: fc.integer({ min: -30, max: 30 }),
+  gaps: fc.array(fc.integer({ min: 1, max: 9 }), { minLength: 16, maxLength: 16 }),
+});
+
+function retimeWith(t: Timeline, base: RetimeBase, r: { picks: number[]; start: number; gaps: number[] }): KeyInput[] {
+  const n = base.frames.length;
+  const order = [...new Set(r.picks.map((p) => p % n))];
+  const frames: number[] = [];
+  order.forEach((_, k) => frames.push(k === 0 ? r.start : frames[k - 1] + r.gaps[k]));
+  t.retime(base, Int32Array.from(order), Float64Array.from(frames), order.length);
+  return order.map((j, k) => ({ frame: frames[k], matrix: base.matrices[j], ease: base.eases[j] }));
+}
+
+function expectSamePacking(a: Timeline, b: Timeline): void {
+  const x = a.packedData(), y = b.packedData();
+  expect(x.length).toBe(y.length);
+  for (let i = 0; i < x.length; i++) if (!Object.is(x[i], y[i])) expect({ key: Math.floor(i / STRIDE), field: i % STRIDE, retimed: x[i], fresh: y[i] }).toBe('the same bits');
+}
+
+describe('Timeline.retime equals a fresh timeline of the retimed keys', () => {
+  it('any subset, any order, any spacing, repeated from one base, then ordinary edits', () => {
+    fc.assert(fc.property(fc.array(retimeKeyArb, { minLength: 1, maxLength: 14 }), fc.array(retimeArb, { minLength: 1, maxLength: 4 }), fc.array(opArb, { maxLength: 3 }), (start, retimes, ops) => {
+      const t = new Timeline(start.map((k): KeyInput => ({ frame: k.frame, matrix: poseMatrix(k), ease: EASES[k.ease] })));
+      const out = new Float64Array(16);
+      t.evaluate(out, 0, 'catmull-rom');
+      const base = t.retimeBase();
+      let keys: KeyInput[] = [];
+      for (const r of retimes) {
+        keys = retimeWith(t, base, r);
+        expect(t.keys().map((k) => k.frame)).toEqual(keys.map((k) => k.frame));
+        const fresh = new Timeline(keys);
+        expectSamePacking(t, fresh);
+        expectSameOutput(t, fresh);
+      }
+      for (const op of ops) apply(t, op); // repacks from the retimed packing (the memo it left)
+      expectSamePacking(t, new Timeline(t.keys()));
+      expectSameOutput(t, new Timeline(t.keys()));
+    }), { numRuns: 200 });
+  });
+
+  it('a base taken after an adopt or a retime freezes what the timeline shows', () => {
+    const keys = Array.from({ length: 12 }, (_, k) => ({ frame: 2 * k, matrix: matrix(k * 97, 1 + (k % 3) * 0.2, k - 5, k === 7), ease: EASES[k % EASES.length] }));
+    const packed = new Timeline(keys);
+    const adopted = Timeline.adopt(keys.map((k) => k.frame), keys.map((k) => affineCopy(k.matrix)), keys.map((k) => k.ease), packed.packedData());
+    const first = retimeWith(adopted, adopted.retimeBase(), { picks: [11, 3, 4, 5, 0, 9], start: -4, gaps: Array(16).fill(3) });
+    expectSamePacking(adopted, new Timeline(first));
+    const second = retimeWith(adopted, adopted.retimeBase(), { picks: [5, 4, 3, 2, 1, 0], start: 10, gaps: Array(16).fill(1) });
+    expectSamePacking(adopted, new Timeline(second));
+    expectSameOutput(adopted, new Timeline(second));
+  });
+
+  it('refuses a bad retime and changes nothing', () => {
+    const t = new Timeline([{ frame: 0, matrix: matrix(0, 1, 0, false) }, { frame: 5, matrix: matrix(90, 1, 1, false) }]);
+    const base = t.retimeBase();
+    const v = t.version;
+    expect(() => t.retime(base, Int32Array.of(0, 1), Float64Array.of(3, 3), 2)).toThrow(/increasing integers/);
+    expect(() => t.retime(base, Int32Array.of(0, 2), Float64Array.of(0, 1), 2)).toThrow(/base keys 0 to 1, got 2/);
+    expect(() => t.retime(base, Int32Array.of(0), Float64Array.of(0.5), 1)).toThrow(/increasing integers/);
+    expect(() => t.retime(base, Int32Array.of(), Float64Array.of(), 0)).toThrow(/1 to 2 keys/);
+    expect(t.version).toBe(v);
+    expect(t.frames()).toEqual([0, 5]);
+  });
+});
+
+function affineCopy(m: ArrayLike<number>): Float64Array {
+  const c = new Float64Array(m);
+  c[3] = c[7] = c[11] = 0;
+  c[15] = 1;
+  return c;
+}

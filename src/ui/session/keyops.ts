@@ -47,9 +47,27 @@ export function countSelected(sel: KeySelection): number {
   return n;
 }
 
+/** A retiming of the selected keys: a move by whole frames, or a scale about a frame. */
+export type RetimeOp = { readonly kind: 'move'; readonly delta: number } | { readonly kind: 'scale'; readonly pivot: number; readonly factor: number };
+
+/**
+ * Where a selected key at a frame lands under `op` (moveKeys, scaleKeys and
+ * the drag preview, session/retimer.ts, share it). Throws RangeError for a
+ * scale factor that is zero or not finite.
+ */
+export function landing(op: RetimeOp): (frame: number) => number {
+  if (op.kind === 'move') {
+    const d = Math.round(op.delta);
+    return (f) => f + d;
+  }
+  const { pivot, factor } = op;
+  if (!Number.isFinite(factor) || factor === 0) throw new RangeError(`a time scale is a non-zero number, got ${factor}`);
+  return (f) => pivot + Math.round((f - pivot) * factor);
+}
+
 /** Moves every selected key by `delta` whole frames. */
 export function moveKeys(snap: KeySnapshot, sel: KeySelection, delta: number): KeyOpResult {
-  return retime(snap, sel, (f) => f + Math.round(delta));
+  return retime(snap, sel, landing({ kind: 'move', delta }));
 }
 
 /**
@@ -57,8 +75,12 @@ export function moveKeys(snap: KeySnapshot, sel: KeySelection, delta: number): K
  * negative mirrors): frame -> pivot + round((frame - pivot) * factor).
  */
 export function scaleKeys(snap: KeySnapshot, sel: KeySelection, pivot: number, factor: number): KeyOpResult {
-  if (!Number.isFinite(factor) || factor === 0) throw new RangeError(`a time scale is a non-zero number, got ${factor}`);
-  return retime(snap, sel, (f) => pivot + Math.round((f - pivot) * factor));
+  return retime(snap, sel, landing({ kind: 'scale', pivot, factor }));
+}
+
+/** moveKeys or scaleKeys, as `op` says. */
+export function retimeKeys(snap: KeySnapshot, sel: KeySelection, op: RetimeOp): KeyOpResult {
+  return retime(snap, sel, landing(op));
 }
 
 /** Removes the selected keys; an object asked to lose every key keeps its first key. */
@@ -194,7 +216,7 @@ function sortKeys(keys: KeyData[]): KeyData[] {
 }
 
 function sameKey(a: KeyData, b: KeyData): boolean {
-  if (JSON.stringify(a.ease) !== JSON.stringify(b.ease)) return false;
+  if (a.ease !== b.ease && (typeof a.ease === 'string' || typeof b.ease === 'string' || JSON.stringify(a.ease) !== JSON.stringify(b.ease))) return false;
   for (let k = 0; k < 16; k++) if (a.matrix[k] !== b.matrix[k]) return false;
   return true;
 }

@@ -4,8 +4,8 @@
 // gestures use. Messages for the status line come back as text.
 // Invariants: every edit is built from a snapshot by session/keyops.ts and
 // is one Edit with 'keys' changes (undo, autosave and reload see one step);
-// a preview writes each affected timeline once (replaceKeys) and is never
-// recorded; pasted text that is not Inbetween keys changes nothing.
+// a drag's preview (session/retimer.ts) is never recorded and its release
+// records the edit over the keys it shows; pasted text that is not Inbetween keys changes nothing.
 // Cost: O(k log k) per affected object.
 import type { Change, Session } from '../../session/edits';
 import { readPlayback } from '../../session/playfields';
@@ -27,11 +27,21 @@ export function previewKeys(s: Session, snap: KeySnapshot, result: KeyOpResult |
   for (const [i, keys] of snap) s.engine.timelineOf(i).replaceKeys(result?.keys.get(i) ?? keys);
 }
 
-/** Records a result as one edit; returns the status message (with replacements and refusals). */
-export function commitKeys(store: SessionStore, snap: KeySnapshot, result: KeyOpResult, label: string): string {
+/**
+ * Records a result as one edit; returns the status message (with
+ * replacements and refusals). `shown`: the timelines already hold the result
+ * (a drag's live preview, bit-identical to writing it), so the edit is
+ * recorded without writing the keys again; otherwise the snapshot is put
+ * back and the edit applied.
+ */
+export function commitKeys(store: SessionStore, snap: KeySnapshot, result: KeyOpResult, label: string, shown = false): string {
   const s = store.session!;
-  previewKeys(s, snap, null);
-  store.commit(keyEdit(s, label, null, keyChanges(snap, result.keys)));
+  const changes = keyChanges(snap, result.keys);
+  if (shown) store.commit(changes.length > 0 ? { label, frame: null, changes } : null);
+  else {
+    previewKeys(s, snap, null);
+    store.commit(keyEdit(s, label, null, changes));
+  }
   return describe(s, label, result);
 }
 

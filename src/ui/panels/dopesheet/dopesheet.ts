@@ -17,7 +17,8 @@ import type { SessionStore } from '../../session/store';
 import { readPlayback, type PlaybackFields } from '../../session/playfields';
 import { setPlayback } from '../../session/edits';
 import { DopeSheetGestures, type GestureHost } from './gestures';
-import { commitKeys, previewKeys, snapshotKeys } from './commands';
+import { commitKeys } from './commands';
+import { RetimePreview } from '../../session/retimer';
 import { type EasePreset, PlayBar } from './playbar';
 import { RangeDrag } from './ranges';
 import './dopesheet.css';
@@ -269,12 +270,12 @@ export class DopeSheet {
       locate: (x, y) => ({ frame: this.frameAtClient(x), row: Math.floor((y - this.scroller.getBoundingClientRect().top + this.scroller.scrollTop) / ROW_PX) }),
       selection: () => this.sel,
       setSelection: (sel) => this.setSelection(sel),
-      snapshot: (sel) => snapshotKeys(store.session!, sel),
-      preview: (snap, result) => {
-        previewKeys(store.session!, snap, result);
-        this.invalidate();
+      livePreview: (sel) => {
+        const engine = store.session!.engine;
+        const live = new RetimePreview((i) => engine.timelineOf(i), sel);
+        return { show: (op) => (this.invalidate(), live.show(op)), snapshot: () => live.snapshot() };
       },
-      commit: (snap, result, label) => this.host.status(commitKeys(store, snap, result, label)),
+      commit: (snap, result, label) => this.host.status(commitKeys(store, snap, result, label, true)),
       keysInBox: (rowA, rowB, fa, fb) => this.keysInBox(rowA, rowB, fa, fb),
       showBox: (b) => this.showBox(b),
       currentFrame: () => Math.round(store.session?.engine.frame ?? 0),

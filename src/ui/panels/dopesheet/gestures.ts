@@ -3,14 +3,17 @@
 // Ctrl held) past 3 px and otherwise a click; pointing at empty space, which
 // becomes a box selection past 3 px and otherwise clears the selection.
 // Invariants: one press record (origin, the selection at the press, the
-// keys' snapshot) per gesture; every move rebuilds from that snapshot (never
-// sums deltas) and previews at most once per animation frame; a drag commits
-// one edit on release, only when it changed something; Escape, pointercancel
+// frozen keys of the live preview) per gesture; every move rebuilds from that snapshot (never
+// sums deltas) and previews at most once per animation frame, frames only
+// (session/retimer.ts: keys keep their packed data); a drag commits one edit
+// (keyops' result from the snapshot) on release, only when it changed something; Escape, pointercancel
 // and a window blur cancel (the snapshot comes back, nothing is recorded).
-// Cost: per previewed move, the key operation over the selected objects
-// (O(k log k) each) plus the host's bulk write; a box move is O(rows in the
-// box x log keys).
-import { countSelected, moveKeys, scaleKeys, type KeyOpResult, type KeySelection, type KeySnapshot } from '../../session/keyops';
+// Cost: per previewed move, the plan and retime of the selected objects'
+// keys (O(keys) index work and copies, tangents re-derived near moved keys);
+// the release, keyops' operation (O(k log k) per object) and one edit; a box
+// move is O(rows in the box x log keys).
+import { countSelected, retimeKeys, type KeyOpResult, type KeySelection, type KeySnapshot, type RetimeOp } from '../../session/keyops';
+import type { RetimeShown } from '../../session/retimer';
 
 /** Pixels a press must travel to become a drag. */
 export const DRAG_THRESHOLD_PX = 3;
@@ -29,11 +32,9 @@ export interface GestureHost {
   locate(clientX: number, clientY: number): { frame: number; row: number };
   selection(): KeySelection;
   setSelection(sel: Map<number, Set<number>>): void;
-  /** The keys of the selected objects now (the press snapshot). */
-  snapshot(sel: KeySelection): KeySnapshot;
-  /** Shows a result live (bulk timeline writes); null puts the snapshot back. */
-  preview(snap: KeySnapshot, result: KeyOpResult | null): void;
-  /** Records one edit from the snapshot to the result. */
+  /** Starts a drag's live preview of retiming the selection (frames only). */
+  livePreview(sel: KeySelection): LivePreview;
+  /** Records one edit from the snapshot to the result, which the live preview already shows. */
   commit(snap: KeySnapshot, result: KeyOpResult, label: string): void;
   /** Selects the keys whose rows and frames fall in the box (inclusive). */
   keysInBox(rowA: number, rowB: number, frameA: number, frameB: number): Map<number, Set<number>>;
@@ -41,6 +42,13 @@ export interface GestureHost {
   showBox(box: { x0: number; y0: number; x1: number; y1: number } | null): void;
   currentFrame(): number;
   status(message: string): void;
+}
+
+/** A drag's live preview: shows a retiming of the press's keys (null: the press's keys). */
+export interface LivePreview {
+  show(op: RetimeOp | null): RetimeShown;
+  /** The press's keys of the previewed objects. */
+  snapshot(): KeySnapshot;
 }
 
 type Press = {
@@ -54,7 +62,7 @@ type Press = {
 type State =
   | { kind: 'idle' }
   | { kind: 'pointing-key'; press: Press; hit: KeyHit; wasSelected: boolean }
-  | { kind: 'dragging'; press: Press; hit: KeyHit; snap: KeySnapshot; sel: KeySelection; scale: boolean; last: KeyOpResult | null; delta: number }
+  | { kind: 'dragging'; press: Press; hit: KeyHit; sel: KeySelection; scale: boolean; live: LivePreview; op: RetimeOp | null; shown: boolean; delta: number }
   | { kind: 'pointing-empty'; press: Press }
   | { kind: 'brushing'; press: Press };
 
@@ -118,7 +126,7 @@ export class DopeSheetGestures {
     if (s.kind === 'idle') return false;
     this.state = { kind: 'idle' };
     this.pending = null;
-    if (s.kind === 'dragging') this.host.preview(s.snap, null);
+    if (s.kind === 'dragging') s.live.show(null);
     if (s.kind === 'brushing') this.host.showBox(null);
     this.host.setSelection(s.press.initial);
     return true;
@@ -152,35 +160,37 @@ export class DopeSheetGestures {
     if (scale && hit.frame === this.host.currentFrame()) {
       this.host.status('Ctrl+drag scales about the current frame: grab a key that is not on it.');
     }
-    this.state = { kind: 'dragging', press, hit, snap: this.host.snapshot(sel), sel, scale, last: null, delta: 0 };
+    this.state = { kind: 'dragging', press, hit, sel, scale, live: this.host.livePreview(sel), op: null, shown: false, delta: 0 };
   }
 
   private dragTo(s: Extract<State, { kind: 'dragging' }>, x: number): void {
     const delta = Math.round((x - s.press.x) / this.host.pixelsPerFrame());
-    if (delta === s.delta && s.last) return;
+    if (delta === s.delta && s.shown) return;
     s.delta = delta;
-    let result: KeyOpResult | null = null;
+    s.shown = true;
+    let op: RetimeOp | null = null;
     if (delta !== 0) {
-      if (!s.scale) result = moveKeys(s.snap, s.sel, delta);
+      if (!s.scale) op = { kind: 'move', delta };
       else {
         const pivot = this.host.currentFrame();
         const factor = (s.hit.frame + delta - pivot) / (s.hit.frame - pivot);
-        if (s.hit.frame !== pivot && factor !== 0 && Number.isFinite(factor)) result = scaleKeys(s.snap, s.sel, pivot, factor);
+        if (s.hit.frame !== pivot && factor !== 0 && Number.isFinite(factor)) op = { kind: 'scale', pivot, factor };
       }
     }
-    s.last = result;
-    this.host.preview(s.snap, result);
-    this.host.setSelection(result ? result.selection : copySel(s.sel));
+    s.op = op;
+    const shown = s.live.show(op);
+    this.host.setSelection(op ? shown.selection : copySel(s.sel));
   }
 
   private finishDrag(s: Extract<State, { kind: 'dragging' }>): void {
-    const r = s.last;
-    if (!r) return;
+    if (!s.op) return;
+    const snap = s.live.snapshot();
+    const r = retimeKeys(snap, s.sel, s.op);
     const n = countSelected(s.sel);
     const what = s.scale
       ? `scale ${n} key${n === 1 ? '' : 's'} by ${formatFactor((s.hit.frame + s.delta - this.host.currentFrame()) / (s.hit.frame - this.host.currentFrame()))} about ${this.host.currentFrame()}`
       : `move ${n} key${n === 1 ? '' : 's'} by ${s.delta > 0 ? '+' : ''}${s.delta}`;
-    this.host.commit(s.snap, r, what);
+    this.host.commit(snap, r, what);
   }
 
   private brushTo(press: Press, x: number, y: number): void {
