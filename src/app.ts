@@ -107,7 +107,7 @@ export class Studio implements ActionHost {
       onMode: (m) => store.commit(store.session && setSceneMode(store.session, m)),
       onFps: (fps) => this.dopesheet.changeFps(fps),
     });
-    this.timeline = new TimelineStrip({ onScrub: (f) => this.goTo(f) });
+    this.timeline = new TimelineStrip({ onScrub: (f) => this.goTo(f), store });
     this.outliner = new Outliner({ onSelect: (i) => store.select(i) });
     this.inspector = new Inspector({
       onMatrix: editSelected((i, m: ArrayLike<number>) => poseObject(store.session!, i, m)),

@@ -2,7 +2,6 @@
 // scene-graph helpers. Pure TypeScript over src/math (no DOM, no Node).
 export { type Mode, MODES, DEFAULT_MODE, isMode } from './mode';
 export { Timeline, type KeyInput, type Key, type FrameRef } from './timeline';
-export type { RetimeBase } from './retime';
 export {
   type Ease, type EasePreset, type EaseCurve, EASE_PRESETS, DEFAULT_EASE, CSS_EASES, EASE_X_RANGE, EASE_Y_RANGE, EASE_WHAT, CURVE_WHAT,
   isEase, isEasePreset, easeProblem, curveRangeProblem, toEase, easeCurve,

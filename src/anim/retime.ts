@@ -1,23 +1,47 @@
 // Frames-only retiming of a timeline's keys (a dope-sheet drag's live
 // preview): the keys and their packing are frozen once at the press (a
-// RetimeBase); each pointer move then says which base keys stay, in which
-// order, at which frames, and packRetimed writes the packing of that key list
+// RetimeBase); each pointer move then says which base
+// keys stay, in which order, at which frames, and retime writes the packing
+// of that key list into the timeline
 // by copying each key's packed data (decomposition, matrix, tangents, arcs,
 // packed ease) from the base and re-deriving only what depends on the new
 // order: the quaternion's sign alignment, and the tangents, squad points and
 // arcs of keys whose neighbours, their distances in frames or their aligned
 // quaternions differ from the base's.
 // Invariants: the output is exactly (bit for bit) what packKeys and
-// packEases give for the same keys from scratch (tests/anim/retime.test.ts);
-// the base is never written; the retimed packing, its flips and frames live
-// in the base's work buffers (views of `count` keys), so a move allocates no
-// key lists and no buffers.
+// packEases give for the same keys from scratch (tests/anim/repack.test.ts);
+// the base is never written; the retimed keys and packing live in the
+// base's work arrays (the timeline adopts them; views of `count` keys), so a
+// move allocates no key lists and no buffers. Only the dope sheet imports
+// this module, so it stays out of the studio's first load.
 // Cost: O(count) copies of STRIDE numbers plus one tangent and arc solve per
 // key whose neighbourhood changed (a block of moved keys: its keys and the
 // two around each end); no polar decomposition.
 import type { Ease } from './ease';
 import { EASE_STRIDE } from './ease';
-import { ARC, Q, QIN, QOUT, STRIDE, align, packArc, packSingle, packTangents } from './keys';
+import { ARC, Q, QIN, QOUT, STRIDE, align, packArc, packSingle, packTangents, type PackMemo } from './keys';
+import type { Timeline } from './timeline';
+
+/**
+ * The Timeline's private packing state, by name (timeline.ts keeps these
+ * names): read and installed here rather than through methods, so the
+ * studio's first load (which has Timeline) carries none of the retiming.
+ * The property tests (tests/anim/repack.test.ts) fail if a name drifts.
+ */
+interface TimelineState {
+  keyFrames: number[];
+  matrices: Float64Array[];
+  eases: Ease[];
+  data: Float64Array;
+  readonly memo: PackMemo;
+  easeData: Float64Array;
+  anyEase: boolean;
+  stale: boolean;
+  prepare(): void;
+  edited(): void;
+}
+
+const state = (t: Timeline) => t as unknown as TimelineState;
 
 /** A timeline's keys and packing at one moment, to retime from; never written after it is made. */
 export interface RetimeBase {
@@ -31,31 +55,80 @@ export interface RetimeBase {
   readonly flips: Uint8Array;
   /** packEases' output for the keys, or empty when every key is linear. */
   readonly easeData: Float64Array;
-  /** Scratch the retimed packing is written to (capacity: every key). */
+  /** What a retimed timeline holds (capacity: every key); the timeline adopts it. */
   readonly work: RetimeWork;
 }
 
-/** The buffers a retimed packing is written to, sized for every base key. */
+/** The arrays a retimed timeline is given, sized for every base key. */
 export interface RetimeWork {
+  readonly keyFrames: number[];
+  readonly matrices: Float64Array[];
+  readonly eases: Ease[];
   readonly data: Float64Array;
   readonly flips: Uint8Array;
   readonly frames: Float64Array;
   readonly easeData: Float64Array;
 }
 
-/** A base over the given (already packed) keys; copies the packing, keeps the arrays. */
-export function retimeBase(frames: readonly number[], matrices: readonly Float64Array[], eases: readonly Ease[], data: Float64Array, flips: Uint8Array, easeData: Float64Array): RetimeBase {
-  const n = frames.length;
-  const work = { data: new Float64Array(n * STRIDE), flips: new Uint8Array(n), frames: new Float64Array(n), easeData: new Float64Array(easeData.length) };
-  return { frames, matrices, eases, data: data.slice(0, n * STRIDE), flips: flips.slice(0, n), easeData: easeData.slice(), work };
+/**
+ * Freezes a timeline's keys and packing (packing first if needed; after
+ * Timeline.adopt that is one polar decomposition per key, once). O(keys) copy.
+ */
+export function retimeBase(t: Timeline): RetimeBase {
+  const p = state(t);
+  if (p.stale || p.memo.flips.length !== p.keyFrames.length) p.prepare();
+  const n = p.keyFrames.length;
+  const easeData = p.anyEase ? p.easeData.slice(0, n * EASE_STRIDE) : new Float64Array(0);
+  const work: RetimeWork = {
+    keyFrames: [], matrices: [], eases: [],
+    data: new Float64Array(n * STRIDE), flips: new Uint8Array(n), frames: new Float64Array(n), easeData: new Float64Array(easeData.length),
+  };
+  return { frames: p.keyFrames.slice(), matrices: p.matrices.slice(), eases: p.eases.slice(), data: p.data.slice(0, n * STRIDE), flips: p.memo.flips.slice(0, n), easeData, work };
 }
 
 /**
- * Packs base keys order[0..count) at frames[0..count) (strictly increasing
- * integers) into base.work; returns the number of keys (count). Reads
- * work.data / flips / frames / easeData afterwards as views of `count` keys.
+ * Sets t's keys to the base's keys order[0..count) at frames[0..count)
+ * (strictly increasing integers; each key keeps its matrix and ease), as one
+ * edit, without decomposing anything or allocating key lists: the packing is
+ * copied from the base and re-derived only where neighbours or spacing
+ * changed, bit-identical to a timeline built from those keys. `base` should
+ * be t's (any base works: t takes its keys). Throws RangeError (changing
+ * nothing) for a bad order or frames.
  */
-export function packRetimed(base: RetimeBase, order: ArrayLike<number>, frames: ArrayLike<number>, count: number): number {
+export function retime(t: Timeline, base: RetimeBase, order: ArrayLike<number>, frames: ArrayLike<number>, count: number): void {
+  checkRetime(base, order, frames, count);
+  packRetimed(base, order, frames, count);
+  const w = base.work;
+  const kf = w.keyFrames, ms = w.matrices, es = w.eases;
+  if (kf.length > count) kf.length = ms.length = es.length = count;
+  let eased = false;
+  for (let k = 0; k < count; k++) {
+    const j = order[k];
+    if (k < kf.length) {
+      kf[k] = frames[k]; ms[k] = base.matrices[j]; es[k] = base.eases[j];
+    } else {
+      kf.push(frames[k]); ms.push(base.matrices[j]); es.push(base.eases[j]);
+    }
+    eased ||= es[k] !== 'linear';
+  }
+  const s = state(t);
+  s.keyFrames = kf;
+  s.matrices = ms;
+  s.eases = es;
+  s.data = w.data.subarray(0, count * STRIDE);
+  s.memo.flips = w.flips.subarray(0, count);
+  s.memo.frames = w.frames.subarray(0, count);
+  s.anyEase = eased;
+  if (eased) s.easeData = w.easeData.subarray(0, count * EASE_STRIDE);
+  s.edited();
+  s.stale = false;
+}
+
+/**
+ * Packs base keys order[0..count) at frames[0..count) into base.work's
+ * data, flips, frames and easeData (the first `count` keys of each).
+ */
+function packRetimed(base: RetimeBase, order: ArrayLike<number>, frames: ArrayLike<number>, count: number): void {
   const { data, flips, frames: at } = base.work;
   copyKeys(base, order, count);
   for (let k = 0; k < count; k++) {
@@ -66,11 +139,10 @@ export function packRetimed(base: RetimeBase, order: ArrayLike<number>, frames: 
   else for (let k = 0; k < count; k++) if (!sameNeighbourhood(base, order, frames, k, count)) packTangents(data, frames, k, count);
   for (let k = 0; k + 1 < count; k++) if (!sameSegment(base, order, k)) packArc(data, k);
   data.fill(0, (count - 1) * STRIDE + ARC, (count - 1) * STRIDE + ARC + 4); // as a fresh packing: no segment leaves the last key
-  return count;
 }
 
 /** Throws RangeError unless 1 <= count <= base keys, each order[k] is a base key's index and the frames increase strictly in integers. */
-export function checkRetime(base: RetimeBase, order: ArrayLike<number>, frames: ArrayLike<number>, count: number): void {
+function checkRetime(base: RetimeBase, order: ArrayLike<number>, frames: ArrayLike<number>, count: number): void {
   const n = base.frames.length;
   if (!(count >= 1 && count <= n && order.length >= count && frames.length >= count)) throw new RangeError(`a retime keeps 1 to ${n} keys, got ${count}`);
   for (let k = 0; k < count; k++) {

@@ -9,8 +9,9 @@
 // edit (on the next evaluation), never per frame; a key whose matrix is
 // unchanged keeps its decomposition (and, with the same neighbours, its
 // tangents) across an edit (packKeys' memo), so moving keys in time costs
-// no polar decompositions; retime() (a drag's live preview) goes further and
-// re-derives only what the new order changes (retime.ts). A timeline whose keys are
+// no polar decompositions; a drag's live preview (retime.ts, which reads and
+// installs the private packing fields below, so the first load carries none
+// of it) goes further and re-derives only what the new order changes. A timeline whose keys are
 // all linear takes exactly the code path of version 1 (bit-identical output).
 // Cost: set/remove O(n) (array insert plus re-packing the keys); replaceKeys
 // O(n log n); evaluate O(1) for sequential playback through a cached cursor,
@@ -20,7 +21,6 @@ import type { Mode } from './mode';
 import { M, STRIDE, packKeys, packMemo } from './keys';
 import { KERNELS, OVERSHOOT_KERNELS, type Segment } from './kernels';
 import { type Ease, EASE_BEZIER, EASE_HOLD, EASE_STRIDE, packEases, toEase } from './ease';
-import { type RetimeBase, checkRetime, packRetimed, retimeBase } from './retime';
 import { bezierEaseAt } from '../math';
 
 /**
@@ -63,6 +63,8 @@ export class Timeline {
    * Two evaluations with the same held key and no edit give the same matrix.
    */
   heldKey = 0;
+  // anim/retime.ts reads and writes keyFrames, matrices, eases, data, memo,
+  // easeData, anyEase, stale, prepare() and edited() by name (its TimelineState).
   private keyFrames: number[] = [];
   private matrices: Float64Array[] = [];
   private eases: Ease[] = [];
@@ -171,48 +173,6 @@ export class Timeline {
     this.matrices = kept.map((k) => k.matrix);
     this.eases = kept.map((k) => k.ease);
     this.edited();
-  }
-
-  /**
-   * The keys and their packing now, frozen (packing first if needed), for
-   * retime(): a dope-sheet drag takes one at the press. O(keys) copy.
-   */
-  retimeBase(): RetimeBase {
-    if (this.stale || this.memo.flips.length !== this.keyFrames.length) this.prepare();
-    return retimeBase(this.keyFrames.slice(), this.matrices.slice(), this.eases.slice(), this.data, this.memo.flips, this.anyEase ? this.easeData : new Float64Array(0));
-  }
-
-  /**
-   * Sets the keys to the base's keys order[0..count) at frames[0..count)
-   * (strictly increasing integers; each key keeps its matrix and ease), as
-   * one edit, without decomposing anything or allocating key lists: the
-   * packing is copied from the base and re-derived only where neighbours or
-   * spacing changed (retime.ts), bit-identical to a timeline built from those
-   * keys. Throws RangeError (changing nothing) for a bad order or frames.
-   */
-  retime(base: RetimeBase, order: ArrayLike<number>, frames: ArrayLike<number>, count: number): void {
-    checkRetime(base, order, frames, count);
-    packRetimed(base, order, frames, count);
-    const kf = this.keyFrames, ms = this.matrices, es = this.eases;
-    if (kf.length > count) kf.length = ms.length = es.length = count;
-    let eased = false;
-    for (let k = 0; k < count; k++) {
-      const j = order[k];
-      if (k < kf.length) {
-        kf[k] = frames[k]; ms[k] = base.matrices[j]; es[k] = base.eases[j];
-      } else {
-        kf.push(frames[k]); ms.push(base.matrices[j]); es.push(base.eases[j]);
-      }
-      eased ||= es[k] !== 'linear';
-    }
-    const w = base.work;
-    this.data = w.data.subarray(0, count * STRIDE);
-    this.memo.flips = w.flips.subarray(0, count);
-    this.memo.frames = w.frames.subarray(0, count);
-    this.anyEase = eased;
-    if (eased) this.easeData = w.easeData.subarray(0, count * EASE_STRIDE);
-    this.edited();
-    this.stale = false;
   }
 
   /** Removes the key at `frame`; refuses (returns false) when there is none or it is the last one. */

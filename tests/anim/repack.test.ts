@@ -8,7 +8,8 @@
 // quaternion chain.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { MODES, Timeline, type Ease, type KeyInput, type RetimeBase } from '../../src/anim';
+import { MODES, Timeline, type Ease, type KeyInput } from '../../src/anim';
+import { type RetimeBase, retime, retimeBase } from '../../src/anim/retime';
 import { STRIDE } from '../../src/anim/keys';
 
 /** A rotation about a tilted axis by `deg`, a stretch and a translation; `mirror` flips x. */
@@ -99,7 +100,7 @@ describe('repacking after edits reuses the last packing exactly', () => {
   });
 });
 
-// Timeline.retime (a dope-sheet drag's live preview, anim/retime.ts): any
+// retime (a dope-sheet drag's live preview, anim/retime.ts): any
 // subset of a frozen base's keys, in any order, at any increasing frames,
 // must pack to exactly the numbers of a fresh timeline of those keys, the
 // packed data bit for bit, and evaluate the same in every mode; retimes
@@ -123,7 +124,7 @@ function retimeWith(t: Timeline, base: RetimeBase, r: { picks: number[]; start: 
   const order = [...new Set(r.picks.map((p) => p % n))];
   const frames: number[] = [];
   order.forEach((_, k) => frames.push(k === 0 ? r.start : frames[k - 1] + r.gaps[k]));
-  t.retime(base, Int32Array.from(order), Float64Array.from(frames), order.length);
+  retime(t, base, Int32Array.from(order), Float64Array.from(frames), order.length);
   return order.map((j, k) => ({ frame: frames[k], matrix: base.matrices[j], ease: base.eases[j] }));
 }
 
@@ -133,13 +134,13 @@ function expectSamePacking(a: Timeline, b: Timeline): void {
   for (let i = 0; i < x.length; i++) if (!Object.is(x[i], y[i])) expect({ key: Math.floor(i / STRIDE), field: i % STRIDE, retimed: x[i], fresh: y[i] }).toBe('the same bits');
 }
 
-describe('Timeline.retime equals a fresh timeline of the retimed keys', () => {
+describe('retime equals a fresh timeline of the retimed keys', () => {
   it('any subset, any order, any spacing, repeated from one base, then ordinary edits', () => {
     fc.assert(fc.property(fc.array(retimeKeyArb, { minLength: 1, maxLength: 14 }), fc.array(retimeArb, { minLength: 1, maxLength: 4 }), fc.array(opArb, { maxLength: 3 }), (start, retimes, ops) => {
       const t = new Timeline(start.map((k): KeyInput => ({ frame: k.frame, matrix: poseMatrix(k), ease: EASES[k.ease] })));
       const out = new Float64Array(16);
       t.evaluate(out, 0, 'catmull-rom');
-      const base = t.retimeBase();
+      const base = retimeBase(t);
       let keys: KeyInput[] = [];
       for (const r of retimes) {
         keys = retimeWith(t, base, r);
@@ -158,21 +159,21 @@ describe('Timeline.retime equals a fresh timeline of the retimed keys', () => {
     const keys = Array.from({ length: 12 }, (_, k) => ({ frame: 2 * k, matrix: matrix(k * 97, 1 + (k % 3) * 0.2, k - 5, k === 7), ease: EASES[k % EASES.length] }));
     const packed = new Timeline(keys);
     const adopted = Timeline.adopt(keys.map((k) => k.frame), keys.map((k) => affineCopy(k.matrix)), keys.map((k) => k.ease), packed.packedData());
-    const first = retimeWith(adopted, adopted.retimeBase(), { picks: [11, 3, 4, 5, 0, 9], start: -4, gaps: Array(16).fill(3) });
+    const first = retimeWith(adopted, retimeBase(adopted), { picks: [11, 3, 4, 5, 0, 9], start: -4, gaps: Array(16).fill(3) });
     expectSamePacking(adopted, new Timeline(first));
-    const second = retimeWith(adopted, adopted.retimeBase(), { picks: [5, 4, 3, 2, 1, 0], start: 10, gaps: Array(16).fill(1) });
+    const second = retimeWith(adopted, retimeBase(adopted), { picks: [5, 4, 3, 2, 1, 0], start: 10, gaps: Array(16).fill(1) });
     expectSamePacking(adopted, new Timeline(second));
     expectSameOutput(adopted, new Timeline(second));
   });
 
   it('refuses a bad retime and changes nothing', () => {
     const t = new Timeline([{ frame: 0, matrix: matrix(0, 1, 0, false) }, { frame: 5, matrix: matrix(90, 1, 1, false) }]);
-    const base = t.retimeBase();
+    const base = retimeBase(t);
     const v = t.version;
-    expect(() => t.retime(base, Int32Array.of(0, 1), Float64Array.of(3, 3), 2)).toThrow(/increasing integers/);
-    expect(() => t.retime(base, Int32Array.of(0, 2), Float64Array.of(0, 1), 2)).toThrow(/base keys 0 to 1, got 2/);
-    expect(() => t.retime(base, Int32Array.of(0), Float64Array.of(0.5), 1)).toThrow(/increasing integers/);
-    expect(() => t.retime(base, Int32Array.of(), Float64Array.of(), 0)).toThrow(/1 to 2 keys/);
+    expect(() => retime(t, base, Int32Array.of(0, 1), Float64Array.of(3, 3), 2)).toThrow(/increasing integers/);
+    expect(() => retime(t, base, Int32Array.of(0, 2), Float64Array.of(0, 1), 2)).toThrow(/base keys 0 to 1, got 2/);
+    expect(() => retime(t, base, Int32Array.of(0), Float64Array.of(0.5), 1)).toThrow(/increasing integers/);
+    expect(() => retime(t, base, Int32Array.of(), Float64Array.of(), 0)).toThrow(/1 to 2 keys/);
     expect(t.version).toBe(v);
     expect(t.frames()).toEqual([0, 5]);
   });

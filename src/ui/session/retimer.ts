@@ -2,7 +2,7 @@
 // the press each selected object's timeline is frozen into a RetimeBase
 // (anim/retime.ts) and its selected keys into a mask; every pointer move
 // plans where the keys land (planRetime: the sorted-set semantics of
-// keyops.ts, on index arrays) and writes it with Timeline.retime, which moves
+// keyops.ts, on index arrays) and writes it with anim/retime.ts, which moves
 // frames and keeps each key's packed data. Nothing here is recorded: the
 // release commits keyops' result as one edit (panels/dopesheet/commands.ts).
 // Invariants: every show() rebuilds from the base (never sums steps);
@@ -13,7 +13,8 @@
 // no matrix (snapshot() hands out the frozen ones when the release needs them).
 // Cost: per move O(keys of the selected objects) index work plus
 // Timeline.retime's copies and the re-derived tangents near moved keys.
-import type { RetimeBase, Timeline } from '../../anim';
+import type { Timeline } from '../../anim';
+import { type RetimeBase, retime, retimeBase } from '../../anim/retime';
 import { landing, type KeyData, type KeySelection, type KeySnapshot, type RetimeOp } from './keyops';
 
 /** What a plan keeps and drops. */
@@ -137,7 +138,7 @@ export class RetimePreview {
     for (const [object, chosen] of sel) {
       if (chosen.size === 0) continue;
       const timeline = timelineOf(object);
-      const base = timeline.retimeBase();
+      const base = retimeBase(timeline);
       const selected = Uint8Array.from(base.frames, (f) => (chosen.has(f) ? 1 : 0));
       if (selected.includes(1)) this.parts.push({ object, timeline, base, selected, buffers: planBuffers(base.frames.length) });
     }
@@ -160,7 +161,7 @@ export class RetimePreview {
     let replaced = 0, merged = 0;
     for (const p of this.parts) {
       const plan = planRetime(p.base.frames, p.selected, to, p.buffers);
-      p.timeline.retime(p.base, p.buffers.order, p.buffers.frames, plan.count);
+      retime(p.timeline, p.base, p.buffers.order, p.buffers.frames, plan.count);
       replaced += plan.replaced;
       merged += plan.merged;
       const landed = new Set<number>();

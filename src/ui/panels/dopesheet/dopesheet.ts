@@ -19,6 +19,7 @@ import { setPlayback } from '../../session/edits';
 import { DopeSheetGestures, type GestureHost } from './gestures';
 import { commitKeys } from './commands';
 import { RetimePreview } from '../../session/retimer';
+import { commitPlayRange } from '../timeline/rangedrag';
 import { type EasePreset, PlayBar } from './playbar';
 import { RangeDrag } from './ranges';
 import './dopesheet.css';
@@ -65,7 +66,7 @@ export class DopeSheet {
 
   constructor(private readonly host: DopeSheetHost) {
     this.playbar = new PlayBar({
-      onRange: (range) => this.editPlayback((p) => ({ ...p, playRange: range }), range ? `play range ${range[0]}–${range[1]}` : 'play the whole timeline'),
+      onRange: (range) => this.editRange(range),
       onLoop: (loop) => this.editPlayback((p) => ({ ...p, loop }), `loop mode ${loop}`),
       onSpeed: (speed) => this.editPlayback((p) => ({ ...p, speed }), `speed ${speed}x`),
       onScale: (f) => host.scale(f),
@@ -95,7 +96,7 @@ export class DopeSheet {
       fields: () => (host.store.session ? readPlayback(host.store.session.scene) : null),
       scrub: (f) => host.goTo(f),
       preview: (from, to) => this.placeBand(from, to),
-      commit: (range) => this.editPlayback((p) => ({ ...p, playRange: range }), range ? `play range ${range[0]}–${range[1]}` : 'play the whole timeline'),
+      commit: (range) => this.editRange(range),
     });
     this.listen();
     new ResizeObserver(() => this.invalidate()).observe(this.scroller);
@@ -260,6 +261,11 @@ export class DopeSheet {
     if (!s) return;
     const before = readPlayback(s.scene);
     this.host.store.commit(setPlayback(s, before, change(before), label));
+    this.invalidate();
+  }
+
+  private editRange(range: readonly [number, number] | null): void {
+    commitPlayRange(this.host.store, range);
     this.invalidate();
   }
 

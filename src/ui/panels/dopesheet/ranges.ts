@@ -5,6 +5,7 @@
 // from < to; a press that does not move a handle records nothing.
 // Cost: O(1) per event.
 import type { PlaybackFields } from '../../session/playfields';
+import { dragRangeEnd, storedRange } from '../timeline/rangedrag';
 
 /** What the ruler needs. */
 export interface RangeDragHost {
@@ -51,10 +52,7 @@ export class RangeDrag {
     if (this.scrubbing) this.scrubTo(e.clientX, fields);
     const d = this.drag;
     if (!d) return;
-    const f = Math.min(fields.end, Math.max(fields.start, Math.round(this.host.frameAt(e.clientX))));
-    const [from0, to0] = d.fields.playRange ?? [d.fields.start, d.fields.end];
-    if (d.end === 'from') d.from = Math.min(f, to0 - 1);
-    else d.to = Math.max(f, from0 + 1);
+    [d.from, d.to] = dragRangeEnd(fields, d.fields.playRange ?? [d.fields.start, d.fields.end], d.end, this.host.frameAt(e.clientX));
     this.host.preview(d.from, d.to);
   }
 
@@ -63,8 +61,7 @@ export class RangeDrag {
     const d = this.drag;
     this.drag = null;
     if (!d) return;
-    const { start, end } = d.fields;
-    this.host.commit(d.from === start && d.to === end ? null : [d.from, d.to]);
+    this.host.commit(storedRange(d.fields, [d.from, d.to]));
   }
 
   private cancel(): void {

@@ -1,6 +1,8 @@
 // The timeline strip along the bottom of the viewport: frame ticks and
 // numbers, the current-frame cursor, the selected object's keyframes as
-// markers, click / drag to scrub. Like the original it hides until the pointer
+// markers, click / drag to scrub; the play range's band and its draggable
+// handles come with rangedrag.ts, imported once the strip exists (so the
+// first load carries none of it). Like the original it hides until the pointer
 // nears the bottom edge and fades out when it leaves; pinning (the `'` key)
 // keeps it shown.
 // Invariants: positions are percentages of the track, so a resize only
@@ -9,6 +11,7 @@
 // frames clamped to the range; hidden means `visibility: hidden` after the fade.
 // Cost: ticks rebuilt on range / width change (<= ~200 elements); markers
 // rebuilt only when the key list changes; setFrame touches two styles.
+import type { SessionStore } from '../../session/store';
 import { el } from '../../widgets/dom';
 import { clampFrame } from '../../session/playback';
 import { releaseFocus } from '../../input/pointer';
@@ -21,12 +24,15 @@ export const REVEAL_ZONE_PX = 64;
 export interface TimelineCallbacks {
   /** The user scrubbed to `frame` (integer, in range). */
   onScrub(frame: number): void;
+  /** The store whose play range the band shows and its handles edit (rangedrag.ts). */
+  readonly store: SessionStore;
 }
 
 /** The timeline strip widget. */
 export class TimelineStrip {
   readonly element: HTMLElement;
-  private readonly track: HTMLElement;
+  /** The track (rangedrag.ts puts the play range's band in it). */
+  readonly track: HTMLElement;
   private readonly ticks: HTMLElement;
   private readonly markers: HTMLElement;
   private readonly cursor: HTMLElement;
@@ -41,7 +47,7 @@ export class TimelineStrip {
   private scrubbing = false;
   private near = false;
 
-  constructor(private readonly callbacks: TimelineCallbacks) {
+  constructor(readonly callbacks: TimelineCallbacks) {
     this.cursorLabel = el('span', { class: 'tl-cursor-label' });
     this.cursor = el('div', { class: 'tl-cursor' }, [this.cursorLabel]);
     this.ticks = el('div', { class: 'tl-ticks', attrs: { 'aria-hidden': 'true' } });
@@ -58,6 +64,7 @@ export class TimelineStrip {
     ]);
     this.listen();
     new ResizeObserver(() => this.layoutTicks()).observe(this.track);
+    void import('./rangedrag').then((m) => m.attachRange(this));
   }
 
   /** Sets the frame range (inclusive). */
@@ -137,7 +144,8 @@ export class TimelineStrip {
     this.ticks.replaceChildren(...nodes);
   }
 
-  private frameAtX(clientX: number): number {
+  /** The frame (whole, in range) under a client x. */
+  frameAtX(clientX: number): number {
     const box = this.track.getBoundingClientRect();
     const t = box.width > 0 ? (clientX - box.left) / box.width : 0;
     return clampFrame(this.start + t * (this.end - this.start), this.start, this.end);
