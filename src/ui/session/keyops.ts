@@ -1,5 +1,5 @@
 // Pure key-set operations of the dope sheet (design.md 3.9): move and scale
-// the selected keys in time, ease them, delete them, paste copied keys, and the edit
+// the selected keys in time, delete them, paste copied keys, and the edit
 // that takes a set of timelines from one key list to another. Every function
 // takes a snapshot (the keys at the press, per object) and returns new key
 // lists, so a drag rebuilds from the snapshot on every pointer move and never
@@ -96,19 +96,6 @@ export function deleteKeys(snap: KeySnapshot, sel: KeySelection): KeyOpResult {
       out.selection.set(i, new Set([keys[0].frame]));
     }
     if (left.length !== keys.length) out.keys.set(i, left);
-  }
-  return out;
-}
-
-/** Gives every selected key the ease `ease` (the segment leaving it); keys already so eased stay as they are. */
-export function easeKeys(snap: KeySnapshot, sel: KeySelection, ease: Ease): KeyOpResult {
-  const out = emptyResult();
-  const same = JSON.stringify(ease);
-  for (const [i, frames] of sel) {
-    const keys = snap.get(i);
-    if (!keys || !keys.some((k) => frames.has(k.frame) && JSON.stringify(k.ease) !== same)) continue;
-    out.keys.set(i, keys.map((k) => (frames.has(k.frame) ? { frame: k.frame, matrix: k.matrix, ease } : k)));
-    out.selection.set(i, new Set(frames));
   }
   return out;
 }

@@ -6,6 +6,8 @@ import { describe, expect, it } from 'vitest';
 import { parseScene, serializeScene } from '../../../src/scene';
 import { easeKeys, easeName, targetKeys } from '../../../src/ui/session/eases';
 import { SessionStore } from '../../../src/ui/session/store';
+import { Engine, Timeline, type Ease } from '../../../src/anim';
+import { applyEdit } from '../../../src/ui/session/edits';
 
 const T = (x: number) => [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x, 0, 0, 1];
 
@@ -93,5 +95,30 @@ describe('easeKeys', () => {
   it('names eases: presets by name, curves rounded', () => {
     expect(easeName('ease-in-out')).toBe('ease-in-out');
     expect(easeName([1 / 3, 0, 2 / 3, 1])).toBe('cubic-bezier(0.333, 0, 0.667, 1)');
+  });
+});
+
+// ported from the dope sheet's former twin (session/keyops.ts easeKeys): the dope sheet's
+// selection over two objects, on a bare engine session, undone back to each key's own ease
+describe('easeKeys on a dope-sheet selection', () => {
+  const m = (x: number) => [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x, 0, 0, 1];
+  const keys = (list: [number, Ease][]) => new Timeline(list.map(([frame, ease]) => ({ frame, matrix: m(frame), ease })));
+
+  it('gives the selected keys the preset and leaves the others, as one undoable edit', () => {
+    const engine = new Engine([
+      { name: 'o0', parent: -1, timeline: keys([[0, 'linear'], [10, 'linear'], [20, 'linear'], [30, 'linear']]), mode: null },
+      { name: 'o1', parent: -1, timeline: keys([[0, 'linear'], [12, 'hold']]), mode: null },
+    ], { start: 0, end: 40, fps: 24, mode: 'polar-slerp' });
+    const s = { scene: null as never, engine };
+    const edit = easeKeys(s, new Map([[0, new Set([10, 30])], [1, new Set([12])]]), 'ease-out')!;
+    expect(edit.changes.map((c) => (c.kind === 'keys' ? c.slots.map((slot) => slot.frame) : []))).toEqual([[10, 30], [12]]);
+    expect(engine.timelineOf(0).keys().map((k) => k.ease)).toEqual(['linear', 'ease-out', 'linear', 'ease-out']);
+    expect(engine.timelineOf(1).keys().map((k) => k.ease)).toEqual(['linear', 'ease-out']);
+    expect(engine.timelineOf(0).frames()).toEqual([0, 10, 20, 30]);
+    expect(Array.from(engine.timelineOf(0).matrixAt(10)!)).toEqual(m(10));
+    applyEdit(s, edit, 'undo');
+    expect(engine.timelineOf(0).easeAt(10)).toBe('linear');
+    expect(engine.timelineOf(1).easeAt(12)).toBe('hold');
+    expect(easeKeys(s, new Map([[1, new Set([12])]]), 'hold')).toBeNull(); // already so: no edit
   });
 });

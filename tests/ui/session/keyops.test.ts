@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { Timeline, Engine } from '../../../src/anim';
 import type { Ease } from '../../../src/anim/ease';
 import { applyEdit, keyEdit } from '../../../src/ui/session/edits';
-import { deleteKeys, easeKeys, keyChanges, moveKeys, pasteKeys, scaleKeys, type KeyData, type KeySnapshot } from '../../../src/ui/session/keyops';
+import { deleteKeys, keyChanges, moveKeys, pasteKeys, scaleKeys, type KeyData, type KeySnapshot } from '../../../src/ui/session/keyops';
 
 const m = (x: number) => [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x, 0, 0, 1];
 const k = (frame: number, x = frame, ease: Ease = 'linear'): KeyData => ({ frame, matrix: m(x), ease });
@@ -142,29 +142,5 @@ describe('keyChanges and keyEdit', () => {
 
   it('no change gives no edit', () => {
     expect(keyChanges(snap, moveKeys(snap, sel([[0, [10]]]), 0).keys)).toEqual([]);
-  });
-});
-
-describe('easeKeys', () => {
-  it('gives the selected keys the preset and leaves the others, as one undoable edit', () => {
-    const r = easeKeys(snap, sel([[0, [10, 30]], [1, [12]]]), 'ease-out');
-    expect(r.keys.get(0)!.map((key) => key.ease)).toEqual(['linear', 'ease-out', 'linear', 'ease-out']);
-    expect(r.keys.get(1)!.map((key) => key.ease)).toEqual(['linear', 'ease-out']);
-    expect(frames(r.keys.get(0))).toEqual([0, 10, 20, 30]);
-    const engine = new Engine([0, 1].map((i) => ({ name: `o${i}`, parent: -1, timeline: new Timeline(snap.get(i)!), mode: null })), { start: 0, end: 40, fps: 24, mode: 'polar-slerp' });
-    const s = { scene: null as never, engine };
-    const edit = keyEdit(s, 'ease', null, keyChanges(snap, r.keys))!;
-    expect(edit.changes.map((c) => (c.kind === 'keys' ? c.slots.map((slot) => slot.frame) : []))).toEqual([[10, 30], [12]]);
-    expect(engine.timelineOf(0).easeAt(10)).toBe('ease-out');
-    expect(engine.timelineOf(1).easeAt(12)).toBe('ease-out');
-    applyEdit(s, edit, 'undo');
-    expect(engine.timelineOf(0).easeAt(10)).toBe('linear');
-    expect(engine.timelineOf(1).easeAt(12)).toBe('hold');
-  });
-
-  it('changes nothing when the selected keys already have that ease', () => {
-    const r = easeKeys(snap, sel([[1, [12]]]), 'hold');
-    expect(r.keys.size).toBe(0);
-    expect(keyChanges(snap, r.keys)).toEqual([]);
   });
 });

@@ -11,7 +11,8 @@ import type { Change, Session } from '../../session/edits';
 import { readPlayback } from '../../session/playfields';
 import { keyEdit } from '../../session/edits';
 import type { Ease } from '../../../anim';
-import { countSelected, deleteKeys, easeKeys, keyChanges, pasteKeys, scaleKeys, type KeyOpResult, type KeySelection, type KeySnapshot } from '../../session/keyops';
+import { countSelected, deleteKeys, keyChanges, pasteKeys, scaleKeys, type KeyOpResult, type KeySelection, type KeySnapshot } from '../../session/keyops';
+import { easeKeys, easeName } from '../../session/eases';
 import { clipText, copyKeys, parseClip, pasteTargets } from '../../session/clipboard';
 import type { SessionStore } from '../../session/store';
 
@@ -61,12 +62,9 @@ export function easeSelection(store: SessionStore, sel: KeySelection, ease: Ease
   const s = store.session!;
   const n = countSelected(sel);
   if (n === 0) return { message: 'Select keys in the dope sheet first (click, Shift+click, drag a box, Ctrl+A).', result: null };
-  const snap = snapshotKeys(s, sel);
-  const result = easeKeys(snap, sel, ease);
-  const label = `ease ${n} key${n === 1 ? '' : 's'} ${String(ease)}`;
-  const edit = keyEdit(s, label, null, keyChanges(snap, result.keys));
-  if (edit) store.commit(edit);
-  return { message: edit ? `${label[0].toUpperCase()}${label.slice(1)}.` : `The selected keys already ease ${String(ease)}.`, result: null };
+  const edit = easeKeys(s, sel, ease); // session/eases.ts: applied, null when nothing changes
+  store.commit(edit);
+  return { message: edit ? `Ease ${n} key${n === 1 ? '' : 's'} ${easeName(ease)}.` : `The selected keys already ease ${easeName(ease)}.`, result: null };
 }
 
 /** Deletes the selected keys (each object keeps one). */
