@@ -124,7 +124,7 @@ export async function run(): Promise<BenchReport> {
     title: `Dope sheet: ${OBJECTS} objects x ${KEYS} keys, CPU time per pointer move (${MOVES - 10} moves)`,
     rows: [
       row('box select (whole sheet, rebuilt from the box)', box),
-      row('drag 1,000 keys: live preview (plan + Timeline.retime) + engine.update', drag),
+      row('drag 1,000 keys: live preview (plan + anim/retime) + engine.update', drag),
       row('  press: freeze 100 timelines (once per drag, 20 runs)', press),
       row('  release: snapshot + moveKeys + the edit (once per drag, 20 runs)', release),
       row('  undo / redo of that edit + engine.update (20 runs)', undo),
