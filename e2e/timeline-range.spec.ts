@@ -14,7 +14,7 @@ const frame = (page: Page) => page.getByTestId('current-frame');
 /** Presses a handle, waits for the drag to take it, moves to `x` (client px) and, unless told not to, releases. */
 async function dragHandle(page: Page, end: 'from' | 'to', x: number, release = true) {
   const h = handle(page, end);
-  await expect(h).toBeVisible();
+  await h.hover(); // waits until the strip has stopped moving and the handle takes the pointer
   const b = (await h.boundingBox())!;
   const y = b.y + b.height / 2;
   await page.mouse.move(b.x + b.width / 2, y);
