@@ -9,7 +9,9 @@
 // edit (on the next evaluation), never per frame; a key whose matrix is
 // unchanged keeps its decomposition (and, with the same neighbours, its
 // tangents) across an edit (packKeys' memo), so moving keys in time costs
-// no polar decompositions. A timeline whose keys are
+// no polar decompositions; a drag's live preview (retime.ts, which reads and
+// installs the private packing fields below, so the first load carries none
+// of it) goes further and re-derives only what the new order changes. A timeline whose keys are
 // all linear takes exactly the code path of version 1 (bit-identical output).
 // Cost: set/remove O(n) (array insert plus re-packing the keys); replaceKeys
 // O(n log n); evaluate O(1) for sequential playback through a cached cursor,
@@ -60,6 +62,8 @@ export class Timeline {
    * Two evaluations with the same held key and no edit give the same matrix.
    */
   heldKey = 0;
+  // anim/retime.ts reads and writes keyFrames, matrices, eases, data, memo,
+  // easeData, anyEase, stale, prepare() and edited() by name (its TimelineState).
   private keyFrames: number[] = [];
   private matrices: Float64Array[] = [];
   private eases: Ease[] = [];
@@ -135,13 +139,11 @@ export class Timeline {
     checkKey(frame, matrix);
     const e = ease === undefined ? undefined : toEase(ease);
     const i = this.search(frame);
-    let m: Float64Array;
+    const m = new Float64Array(matrix); // never written in place: a RetimeBase may share the old one
     if (i < this.keyFrames.length && this.keyFrames[i] === frame) {
-      m = this.matrices[i];
-      m.set(matrix);
+      this.matrices[i] = m;
       if (e !== undefined) this.eases[i] = e;
     } else {
-      m = new Float64Array(matrix);
       this.keyFrames.splice(i, 0, frame);
       this.matrices.splice(i, 0, m);
       this.eases.splice(i, 0, e ?? 'linear');

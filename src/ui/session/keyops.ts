@@ -1,5 +1,5 @@
 // Pure key-set operations of the dope sheet (design.md 3.9): move and scale
-// the selected keys in time, ease them, delete them, paste copied keys, and the edit
+// the selected keys in time, delete them, paste copied keys, and the edit
 // that takes a set of timelines from one key list to another. Every function
 // takes a snapshot (the keys at the press, per object) and returns new key
 // lists, so a drag rebuilds from the snapshot on every pointer move and never
@@ -47,9 +47,27 @@ export function countSelected(sel: KeySelection): number {
   return n;
 }
 
+/** A retiming of the selected keys: a move by whole frames, or a scale about a frame. */
+export type RetimeOp = { readonly kind: 'move'; readonly delta: number } | { readonly kind: 'scale'; readonly pivot: number; readonly factor: number };
+
+/**
+ * Where a selected key at a frame lands under `op` (moveKeys, scaleKeys and
+ * the drag preview, session/retimer.ts, share it). Throws RangeError for a
+ * scale factor that is zero or not finite.
+ */
+export function landing(op: RetimeOp): (frame: number) => number {
+  if (op.kind === 'move') {
+    const d = Math.round(op.delta);
+    return (f) => f + d;
+  }
+  const { pivot, factor } = op;
+  if (!Number.isFinite(factor) || factor === 0) throw new RangeError(`a time scale is a non-zero number, got ${factor}`);
+  return (f) => pivot + Math.round((f - pivot) * factor);
+}
+
 /** Moves every selected key by `delta` whole frames. */
 export function moveKeys(snap: KeySnapshot, sel: KeySelection, delta: number): KeyOpResult {
-  return retime(snap, sel, (f) => f + Math.round(delta));
+  return retime(snap, sel, landing({ kind: 'move', delta }));
 }
 
 /**
@@ -57,8 +75,12 @@ export function moveKeys(snap: KeySnapshot, sel: KeySelection, delta: number): K
  * negative mirrors): frame -> pivot + round((frame - pivot) * factor).
  */
 export function scaleKeys(snap: KeySnapshot, sel: KeySelection, pivot: number, factor: number): KeyOpResult {
-  if (!Number.isFinite(factor) || factor === 0) throw new RangeError(`a time scale is a non-zero number, got ${factor}`);
-  return retime(snap, sel, (f) => pivot + Math.round((f - pivot) * factor));
+  return retime(snap, sel, landing({ kind: 'scale', pivot, factor }));
+}
+
+/** moveKeys or scaleKeys, as `op` says. */
+export function retimeKeys(snap: KeySnapshot, sel: KeySelection, op: RetimeOp): KeyOpResult {
+  return retime(snap, sel, landing(op));
 }
 
 /** Removes the selected keys; an object asked to lose every key keeps its first key. */
@@ -74,19 +96,6 @@ export function deleteKeys(snap: KeySnapshot, sel: KeySelection): KeyOpResult {
       out.selection.set(i, new Set([keys[0].frame]));
     }
     if (left.length !== keys.length) out.keys.set(i, left);
-  }
-  return out;
-}
-
-/** Gives every selected key the ease `ease` (the segment leaving it); keys already so eased stay as they are. */
-export function easeKeys(snap: KeySnapshot, sel: KeySelection, ease: Ease): KeyOpResult {
-  const out = emptyResult();
-  const same = JSON.stringify(ease);
-  for (const [i, frames] of sel) {
-    const keys = snap.get(i);
-    if (!keys || !keys.some((k) => frames.has(k.frame) && JSON.stringify(k.ease) !== same)) continue;
-    out.keys.set(i, keys.map((k) => (frames.has(k.frame) ? { frame: k.frame, matrix: k.matrix, ease } : k)));
-    out.selection.set(i, new Set(frames));
   }
   return out;
 }
@@ -194,7 +203,7 @@ function sortKeys(keys: KeyData[]): KeyData[] {
 }
 
 function sameKey(a: KeyData, b: KeyData): boolean {
-  if (JSON.stringify(a.ease) !== JSON.stringify(b.ease)) return false;
+  if (a.ease !== b.ease && (typeof a.ease === 'string' || typeof b.ease === 'string' || JSON.stringify(a.ease) !== JSON.stringify(b.ease))) return false;
   for (let k = 0; k < 16; k++) if (a.matrix[k] !== b.matrix[k]) return false;
   return true;
 }

@@ -4,14 +4,15 @@
 // gestures use. Messages for the status line come back as text.
 // Invariants: every edit is built from a snapshot by session/keyops.ts and
 // is one Edit with 'keys' changes (undo, autosave and reload see one step);
-// a preview writes each affected timeline once (replaceKeys) and is never
-// recorded; pasted text that is not Inbetween keys changes nothing.
+// a drag's preview (session/retimer.ts) is never recorded and its release
+// records the edit over the keys it shows; pasted text that is not Inbetween keys changes nothing.
 // Cost: O(k log k) per affected object.
 import type { Change, Session } from '../../session/edits';
 import { readPlayback } from '../../session/playfields';
 import { keyEdit } from '../../session/edits';
 import type { Ease } from '../../../anim';
-import { countSelected, deleteKeys, easeKeys, keyChanges, pasteKeys, scaleKeys, type KeyOpResult, type KeySelection, type KeySnapshot } from '../../session/keyops';
+import { countSelected, deleteKeys, keyChanges, pasteKeys, scaleKeys, type KeyOpResult, type KeySelection, type KeySnapshot } from '../../session/keyops';
+import { easeKeys, easeName } from '../../session/eases';
 import { clipText, copyKeys, parseClip, pasteTargets } from '../../session/clipboard';
 import type { SessionStore } from '../../session/store';
 
@@ -27,11 +28,21 @@ export function previewKeys(s: Session, snap: KeySnapshot, result: KeyOpResult |
   for (const [i, keys] of snap) s.engine.timelineOf(i).replaceKeys(result?.keys.get(i) ?? keys);
 }
 
-/** Records a result as one edit; returns the status message (with replacements and refusals). */
-export function commitKeys(store: SessionStore, snap: KeySnapshot, result: KeyOpResult, label: string): string {
+/**
+ * Records a result as one edit; returns the status message (with
+ * replacements and refusals). `shown`: the timelines already hold the result
+ * (a drag's live preview, bit-identical to writing it), so the edit is
+ * recorded without writing the keys again; otherwise the snapshot is put
+ * back and the edit applied.
+ */
+export function commitKeys(store: SessionStore, snap: KeySnapshot, result: KeyOpResult, label: string, shown = false): string {
   const s = store.session!;
-  previewKeys(s, snap, null);
-  store.commit(keyEdit(s, label, null, keyChanges(snap, result.keys)));
+  const changes = keyChanges(snap, result.keys);
+  if (shown) store.commit(changes.length > 0 ? { label, frame: null, changes } : null);
+  else {
+    previewKeys(s, snap, null);
+    store.commit(keyEdit(s, label, null, changes));
+  }
   return describe(s, label, result);
 }
 
@@ -51,12 +62,9 @@ export function easeSelection(store: SessionStore, sel: KeySelection, ease: Ease
   const s = store.session!;
   const n = countSelected(sel);
   if (n === 0) return { message: 'Select keys in the dope sheet first (click, Shift+click, drag a box, Ctrl+A).', result: null };
-  const snap = snapshotKeys(s, sel);
-  const result = easeKeys(snap, sel, ease);
-  const label = `ease ${n} key${n === 1 ? '' : 's'} ${String(ease)}`;
-  const edit = keyEdit(s, label, null, keyChanges(snap, result.keys));
-  if (edit) store.commit(edit);
-  return { message: edit ? `${label[0].toUpperCase()}${label.slice(1)}.` : `The selected keys already ease ${String(ease)}.`, result: null };
+  const edit = easeKeys(s, sel, ease); // session/eases.ts: applied, null when nothing changes
+  store.commit(edit);
+  return { message: edit ? `Ease ${n} key${n === 1 ? '' : 's'} ${easeName(ease)}.` : `The selected keys already ease ${easeName(ease)}.`, result: null };
 }
 
 /** Deletes the selected keys (each object keeps one). */

@@ -17,7 +17,9 @@ import type { SessionStore } from '../../session/store';
 import { readPlayback, type PlaybackFields } from '../../session/playfields';
 import { setPlayback } from '../../session/edits';
 import { DopeSheetGestures, type GestureHost } from './gestures';
-import { commitKeys, previewKeys, snapshotKeys } from './commands';
+import { commitKeys } from './commands';
+import { RetimePreview } from '../../session/retimer';
+import { commitPlayRange } from '../timeline/rangedrag';
 import { type EasePreset, PlayBar } from './playbar';
 import { RangeDrag } from './ranges';
 import './dopesheet.css';
@@ -64,7 +66,7 @@ export class DopeSheet {
 
   constructor(private readonly host: DopeSheetHost) {
     this.playbar = new PlayBar({
-      onRange: (range) => this.editPlayback((p) => ({ ...p, playRange: range }), range ? `play range ${range[0]}–${range[1]}` : 'play the whole timeline'),
+      onRange: (range) => this.editRange(range),
       onLoop: (loop) => this.editPlayback((p) => ({ ...p, loop }), `loop mode ${loop}`),
       onSpeed: (speed) => this.editPlayback((p) => ({ ...p, speed }), `speed ${speed}x`),
       onScale: (f) => host.scale(f),
@@ -94,7 +96,7 @@ export class DopeSheet {
       fields: () => (host.store.session ? readPlayback(host.store.session.scene) : null),
       scrub: (f) => host.goTo(f),
       preview: (from, to) => this.placeBand(from, to),
-      commit: (range) => this.editPlayback((p) => ({ ...p, playRange: range }), range ? `play range ${range[0]}–${range[1]}` : 'play the whole timeline'),
+      commit: (range) => this.editRange(range),
     });
     this.listen();
     new ResizeObserver(() => this.invalidate()).observe(this.scroller);
@@ -262,6 +264,11 @@ export class DopeSheet {
     this.invalidate();
   }
 
+  private editRange(range: readonly [number, number] | null): void {
+    commitPlayRange(this.host.store, range);
+    this.invalidate();
+  }
+
   private gestureHost(): GestureHost {
     const store = this.host.store;
     return {
@@ -269,12 +276,12 @@ export class DopeSheet {
       locate: (x, y) => ({ frame: this.frameAtClient(x), row: Math.floor((y - this.scroller.getBoundingClientRect().top + this.scroller.scrollTop) / ROW_PX) }),
       selection: () => this.sel,
       setSelection: (sel) => this.setSelection(sel),
-      snapshot: (sel) => snapshotKeys(store.session!, sel),
-      preview: (snap, result) => {
-        previewKeys(store.session!, snap, result);
-        this.invalidate();
+      livePreview: (sel) => {
+        const engine = store.session!.engine;
+        const live = new RetimePreview((i) => engine.timelineOf(i), sel);
+        return { show: (op) => (this.invalidate(), live.show(op)), snapshot: () => live.snapshot() };
       },
-      commit: (snap, result, label) => this.host.status(commitKeys(store, snap, result, label)),
+      commit: (snap, result, label) => this.host.status(commitKeys(store, snap, result, label, true)),
       keysInBox: (rowA, rowB, fa, fb) => this.keysInBox(rowA, rowB, fa, fb),
       showBox: (b) => this.showBox(b),
       currentFrame: () => Math.round(store.session?.engine.frame ?? 0),
