@@ -19,7 +19,7 @@ import { setPlayback } from '../../session/edits';
 import { DopeSheetGestures, type GestureHost } from './gestures';
 import { commitKeys } from './commands';
 import { RetimePreview } from '../../session/retimer';
-import { commitPlayRange } from '../timeline/rangedrag';
+import { commitPlayRange } from '../../session/playrange';
 import { type EasePreset, PlayBar } from './playbar';
 import { RangeDrag } from './ranges';
 import './dopesheet.css';

@@ -5,7 +5,7 @@
 // from < to; a press that does not move a handle records nothing.
 // Cost: O(1) per event.
 import type { PlaybackFields } from '../../session/playfields';
-import { dragRangeEnd, storedRange } from '../timeline/rangedrag';
+import { dragRangeEnd, storedRange } from '../../session/playrange';
 
 /** What the ruler needs. */
 export interface RangeDragHost {

@@ -1,9 +1,8 @@
-// The play range as the studio edits it (design.md 3.6, 3.9): dragging one
-// end (the timeline strip's handles, here, and the dope sheet's ruler, which
-// imports the rest) and committing a range as one undoable 'playback' edit,
-// the edit the range-start / range-end fields make. Loaded on the first
-// press on a strip handle (the strip is first-load code) or with the dope
-// sheet, as one chunk. On the strip the band follows the pointer, the
+// The play range's band and handles on the timeline strip (design.md 3.6,
+// 3.9): dragging one end commits the range as one undoable 'playback' edit,
+// the edit the range-start / range-end fields and the dope sheet's ruler make
+// (session/playrange.ts holds the range rules they share). Loaded once the
+// strip exists (the strip is first-load code). On the strip the band follows the pointer, the
 // release records the edit, Escape or pointercancel puts the band back.
 // Invariants: a dragged range is whole frames clamped to the scene's
 // start..end with from < to; a range equal to start..end is stored as no
@@ -12,13 +11,21 @@
 // was a click (no drag).
 // Cost: O(1) per pointer move.
 import { readPlayback, type PlaybackFields } from '../../session/playfields';
-import { setPlayback } from '../../session/edits';
+import { commitPlayRange, dragRangeEnd, type RangeEnd, storedRange } from '../../session/playrange';
 import type { SessionStore } from '../../session/store';
-import type { TimelineStrip } from './timeline';
 import { el } from '../../widgets/dom';
 
+/** What the band needs of the timeline strip (timeline.ts). */
+export interface RangeStrip {
+  /** Where the band goes. */
+  readonly track: HTMLElement;
+  readonly callbacks: { readonly store: SessionStore };
+  /** The frame under a client x. */
+  frameAtX(clientX: number): number;
+}
+
 /** Puts the play range's band and handles on the strip's track and keeps them in step with the store. */
-export function attachRange(strip: TimelineStrip): void {
+export function attachRange(strip: RangeStrip): void {
   const store = strip.callbacks.store;
   const handles = (['from', 'to'] as const).map((end) => el('div', { class: 'tl-handle', testid: 'range-handle', attrs: { 'data-end': end, title: `Drag: play range ${end === 'from' ? 'start' : 'end'}` } }));
   const band = el('div', { class: 'tl-band' }, handles);
@@ -87,34 +94,4 @@ function dragEnd(h: HTMLElement, press: PointerEvent, fields: PlaybackFields, fr
   h.addEventListener('pointercancel', cancel);
   window.addEventListener('keydown', key, true);
   h.classList.add('dragging');
-}
-
-/** Which end of the play range. */
-export type RangeEnd = 'from' | 'to';
-
-/**
- * The range after moving end `which` of `range` (the range at the press) to
- * the frame nearest `frame`, clamped to start..end and kept from < to.
- */
-export function dragRangeEnd(bounds: Pick<PlaybackFields, 'start' | 'end'>, range: readonly [number, number], which: RangeEnd, frame: number): [number, number] {
-  const f = Math.min(bounds.end, Math.max(bounds.start, Math.round(frame)));
-  return which === 'from' ? [Math.min(f, range[1] - 1), range[1]] : [range[0], Math.max(f, range[0] + 1)];
-}
-
-/** A range as stored: null when it is the whole timeline. */
-export function storedRange(bounds: Pick<PlaybackFields, 'start' | 'end'>, range: readonly [number, number]): readonly [number, number] | null {
-  return range[0] === bounds.start && range[1] === bounds.end ? null : range;
-}
-
-/** The undo label of a play range edit. */
-export function rangeLabel(range: readonly [number, number] | null): string {
-  return range ? `play range ${range[0]}–${range[1]}` : 'play the whole timeline';
-}
-
-/** Sets the play range (null: the whole timeline) as one 'playback' edit; nothing when it is already so. */
-export function commitPlayRange(store: SessionStore, range: readonly [number, number] | null): void {
-  const s = store.session;
-  if (!s) return;
-  const before = readPlayback(s.scene);
-  store.commit(setPlayback(s, before, { ...before, playRange: range }, rangeLabel(range)));
 }
