@@ -17,6 +17,7 @@ import type { InstallOptions, SessionStore } from '../session/store';
 import { sceneFileName } from '../widgets/format';
 import { downloadText } from './files';
 import { baseName, fetchBlob } from './loader';
+import type { ParseOutcome } from './parser';
 
 /** Texts longer than this (in UTF-16 units, about 1 MB) are parsed on the worker by loadTextAsync. */
 export const WORKER_TEXT_CHARS = 1 << 20;
@@ -85,6 +86,16 @@ export class SceneFiles {
     const r = await parseSceneText(text, baseName(source));
     if (generation !== this.generation) return null;
     return this.finish(r, r.ok ? r.base : text, source, options);
+  }
+
+  /**
+   * Parses scene text (or a Blob of it) on the parse worker, installing
+   * nothing: the restore's parser for a big autosave base (keeper.ts), so a
+   * reload parses as an open does.
+   */
+  async parseOffPage(text: string | Blob, name: string): Promise<ParseOutcome> {
+    const { parseSceneText } = await import('./parser');
+    return parseSceneText(text, name);
   }
 
   private finish(r: { ok: true; scene: Scene } | { ok: false; errors: SceneError[] }, text: string | Blob, source: string, options: InstallOptions): string[] | null {

@@ -1,5 +1,7 @@
 // Reading an autosaved session back (see autosave.ts for the records): the
-// base text (read from its Blob when stored as one) is validated by the scene loader like any file, then the stored
+// base text is validated by the scene loader like any file (a big base, Blob
+// or string, by the injected BaseParser: the open's parse worker, so a
+// reload has no multi-second long task; a small one here), then the stored
 // objects and scene fields are laid over it, then the history and the view
 // state come back.
 // Invariants: nothing is installed unless every record checks out; a record
@@ -7,11 +9,12 @@
 // restore fail with a message naming it, and the caller keeps what it has; the
 // history comes back only if every edit in it is well formed and names objects
 // of this scene.
-// Cost: O(base text) to parse plus O(stored records).
+// Cost: O(base text) to parse (off the page above PARSER_BASE_CHARS when a
+// parser is given) plus O(stored records) here.
 import { Timeline } from '../../anim/timeline';
 import { isMode } from '../../anim/mode';
 import { isEase, isLoopMode } from '../../anim';
-import { formatErrors, parseScene, type Scene } from '../../scene';
+import { formatErrors, parseScene, type Scene, type SceneError } from '../../scene';
 
 /** The saver, for a restored copy that must be written out whole (the restore chunk carries it). */
 export { serializeScene } from '../../scene/serialize';
@@ -35,23 +38,42 @@ export interface RestoredSession {
   readonly warnings: readonly string[];
 }
 
+/** A parse of a big base off the main thread (the open's worker parse, handed in by the composition root). */
+export type BaseParser = (text: string | Blob, name: string) => Promise<{ ok: true; scene: Scene } | { ok: false; errors: SceneError[] }>;
+
+/** Bases longer than this (UTF-16 units of a string, bytes of a Blob; about 1 MB) go to the BaseParser. */
+export const PARSER_BASE_CHARS = 1 << 20;
+
+type Restored = { ok: true; session: RestoredSession } | { ok: false; message: string };
+
 /**
- * restoreSession for records as the store gives them: a base stored as a Blob
- * (big files, this build) is read as text first; a string base (small files,
- * older builds) is used as it is. Rejects when the Blob cannot be read.
+ * restoreSession for records as the store gives them: a base over
+ * `bigChars` goes, Blob or string, to `parse` (the worker: no long task on
+ * the page, the Blob is read there); a smaller one, or any without `parse`,
+ * is read as text (a Blob) and parsed here at once. Either way the stored
+ * records are laid over the parsed scene the same way. Rejects when the Blob
+ * cannot be read.
  */
-export async function restoreStored(records: Map<string, unknown>): Promise<ReturnType<typeof restoreSession>> {
+export async function restoreStored(records: Map<string, unknown>, parse?: BaseParser, bigChars = PARSER_BASE_CHARS): Promise<Restored> {
+  const meta = records.get('meta') as AutosaveMeta | undefined;
   const base = records.get('base');
+  if (parse && meta && (typeof base === 'string' || base instanceof Blob) && (typeof base === 'string' ? base.length : base.size) > bigChars) {
+    return overlay(records, meta, await parse(base, meta.source || 'autosave'));
+  }
   if (base instanceof Blob) records.set('base', await base.text());
   return restoreSession(records);
 }
 
-/** Rebuilds a session from its records (a string base); an error message when they do not check out. */
-export function restoreSession(records: ReadonlyMap<string, unknown>): { ok: true; session: RestoredSession } | { ok: false; message: string } {
+/** Rebuilds a session from its records (a string base, parsed here at once); an error message when they do not check out. */
+export function restoreSession(records: ReadonlyMap<string, unknown>): Restored {
   const meta = records.get('meta') as AutosaveMeta | undefined;
   const base = records.get('base');
   if (!meta || typeof base !== 'string') return { ok: false, message: 'the autosave is incomplete (no meta or base record)' };
-  const parsed = parseScene(base, meta.source || 'autosave');
+  return overlay(records, meta, parseScene(base, meta.source || 'autosave'));
+}
+
+/** The session: the stored records laid over the parsed base. */
+function overlay(records: ReadonlyMap<string, unknown>, meta: AutosaveMeta, parsed: { ok: true; scene: Scene } | { ok: false; errors: SceneError[] }): Restored {
   if (!parsed.ok) return { ok: false, message: formatErrors('autosave', parsed.errors).join('\n') };
   const scene = parsed.scene;
   const sceneRecord = records.get('scene') as SceneRecord | undefined;

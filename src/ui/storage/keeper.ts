@@ -8,7 +8,7 @@
 // Cost: at start one read of this tab's records (the restore code loads only
 // when there is something to restore); then the Autosaver's.
 import { Autosaver, type AutosaveStatus, type AutosaveStore } from '../session/autosave';
-import type { RestoredSession } from '../session/restore';
+import type { BaseParser, RestoredSession } from '../session/restore';
 import type { SessionStore } from '../session/store';
 import { IdbAutosaveStore } from './idb';
 import { browserTabEnvironment, claimTab, type TabClaim } from './tabs';
@@ -59,8 +59,12 @@ export class WorkKeeper {
     return this.claim?.id ?? null;
   }
 
-  /** Restores this tab's session (or the one it continues) into the store. */
-  async restore(): Promise<RestoreResult> {
+  /**
+   * Restores this tab's session (or the one it continues) into the store;
+   * `parse` parses a big base off the page (app.ts hands in the open's worker
+   * parse: this layer may not import ui/files); without it every base is parsed here.
+   */
+  async restore(parse?: BaseParser): Promise<RestoreResult> {
     const from = this.claim?.restoreFrom;
     if (this.records && this.claim && from) {
       let records: Map<string, unknown> | null;
@@ -72,7 +76,7 @@ export class WorkKeeper {
       if (records) {
         const { restoreStored, serializeScene } = await import('../session/restore'); // only a reload needs it
         const base = records.get('base') as string | Blob;
-        const r = await restoreStored(records).catch((err: Error) => ({ ok: false as const, message: err.message }));
+        const r = await restoreStored(records, parse).catch((err: Error) => ({ ok: false as const, message: err.message }));
         if (!r.ok) return { kind: 'failed', message: `Could not restore the autosave: ${r.message}` };
         const same = from === this.claim.id;
         this.install(r.session, same ? base : serializeScene(r.session.scene), same);
