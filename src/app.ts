@@ -152,7 +152,7 @@ export class Studio implements ActionHost {
   /** Opens the start scene (`?scene=`, else this tab's autosave, else the default example) and starts the loop. */
   async start(search: string): Promise<void> {
     void listExamples().then((list) => this.toolbar.setExamples(list));
-    void this.tool.load().then(() => this.requestDraw());
+    void this.tool.load().then(() => this.requestDraw()); this.inspector.preload(); // pointer half now, inspector fields at idle
     this.keeper = await WorkKeeper.open(this.store, (st) => this.autosaveView.show(st));
     const url = new URLSearchParams(search).get('scene');
     const errors: string[] = [];

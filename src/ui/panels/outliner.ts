@@ -94,11 +94,10 @@ export class Outliner {
   setSelected(index: number): void {
     const old = this.selected;
     this.selected = index >= 0 && index < this.items.length ? index : -1;
+    // Scroll (which reads scrollTop) before writing any row, so the read never forces a layout of dirtied rows.
+    if (this.selected >= 0) this.list.scrollToIndex(this.position[this.selected]);
     if (old >= 0 && old < this.items.length) this.list.refreshIndex(this.position[old]);
-    if (this.selected < 0) return;
-    const k = this.position[this.selected];
-    this.list.scrollToIndex(k);
-    this.list.refreshIndex(k);
+    if (this.selected >= 0) this.list.refreshIndex(this.position[this.selected]);
   }
 
   private createRow(): HTMLElement {

@@ -1,10 +1,12 @@
 // The inspector panel's eager shell: its heading and empty state are in the
 // first load; the fields (fields.ts: translation, rotation, stretch, matrix,
-// mode, key buttons) load on the first selection and then take every call.
+// mode, key buttons) load at idle after start (preload, from app.ts) or on
+// the first selection, whichever comes first, and then take every call.
 // Invariants: until the fields arrive, the latest show / setKeyState /
 // setMatrix are remembered and replayed once, so nothing a caller said is
 // lost; after that the shell only forwards.
-// Cost: one dynamic import on the first selection; O(1) per call.
+// Cost: one dynamic import and the fields' DOM (~200 ms CPU on a slow
+// machine), at idle when preloaded; O(1) per call.
 import { el } from '../../widgets/dom';
 import type { InspectorFields } from './fields';
 import type { InspectorCallbacks, InspectorInfo } from './types';
@@ -50,6 +52,13 @@ export class Inspector {
     if (this.fields) return this.fields.setMatrix(m);
     for (let i = 0; i < 16; i++) this.matrix[i] = m[i];
     this.hasMatrix = true;
+  }
+
+  /** Loads and builds the fields when the page is next idle, so a first selection does not wait for them. */
+  preload(): void {
+    const idle = (globalThis as { requestIdleCallback?: (f: () => void) => void }).requestIdleCallback;
+    if (idle) idle(() => this.load());
+    else setTimeout(() => this.load(), 0);
   }
 
   private load(): void {
