@@ -182,6 +182,9 @@ async function open(browser: Browser, url: string): Promise<Opened> {
   // Let what follows the open (the autosave's first write) run, then read the long tasks.
   await page.evaluate('new Promise((done) => setTimeout(done, 2000))');
   const tasks = (await page.evaluate('window.__bench.longtasks')) as [number, number][];
+  // Where the studio's open went (parser.ts performance measures; none on the three.js page).
+  const parts = await page.evaluate(`performance.getEntriesByType('measure').filter((m) => m.name.startsWith('scene-open')).map((m) => [m.name, Math.round(m.startTime), Math.round(m.duration), m.detail])`);
+  if ((parts as unknown[]).length) console.error(`scale: open parts [name, start, ms, worker] ${JSON.stringify(parts)}`);
   const longestTaskMs = Math.max(0, ...tasks.filter(([t]) => t < openMs + 2000).map(([, d]) => d));
   const trace = traceCpu((await browser.stopTracing()).toString('utf8'));
   await gc(cdp);

@@ -21,9 +21,15 @@ export interface ParseRequest {
   readonly name: string;
 }
 
+/** Where the worker's time went, ms on its own clock (for the open's performance measures). */
+export interface WorkerTiming {
+  readonly readMs: number;
+  readonly parseMs: number;
+}
+
 /** The worker's answer. */
 export type ParseReply =
-  | { readonly id: number; readonly ok: true; readonly wire: SceneWire; readonly base?: Blob }
+  | { readonly id: number; readonly ok: true; readonly wire: SceneWire; readonly base?: Blob; readonly timing?: WorkerTiming }
   | { readonly id: number; readonly ok: false; readonly errors: SceneError[] };
 
 /**
@@ -49,13 +55,27 @@ const waiting = new Map<number, (reply: ParseReply | null) => void>();
 
 /** Parses scene text like parseScene, on the worker when one can run (else here, synchronously). */
 export async function parseSceneText(text: string | Blob, name: string): Promise<ParseOutcome> {
+  const asked = performance.now();
   const reply = await ask(text, name);
+  const answered = performance.now();
+  if (reply?.ok && reply.timing) measure('scene-open: worker round trip (post, read, parse, transfer)', asked, answered, reply.timing);
   if (!reply) {
     const own = typeof text === 'string' ? text : await text.text();
     const r = parseScene(own, name);
     return r.ok ? { ...r, base: text } : r;
   }
-  return readReply(reply, yieldToPage, text);
+  const out = await readReply(reply, yieldToPage, text);
+  measure('scene-open: rebuild on the page (fromWire, in slices)', answered, performance.now());
+  return out;
+}
+
+/** A performance measure (visible in DevTools and to bench/scale.bench.ts); never throws. */
+function measure(name: string, start: number, end: number, detail?: WorkerTiming): void {
+  try {
+    performance.measure(name, { start, end, detail });
+  } catch {
+    /* no User Timing Level 3 here */
+  }
 }
 
 /** The outcome a reply to a request for `text` carries; the scene rebuilt in slices, awaiting `pause` between them. */

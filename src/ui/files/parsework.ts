@@ -6,6 +6,8 @@
 // never copies or encodes megabytes of text in one task.
 // Invariants: never throws (a Blob that cannot be read is an error at the
 // root); the reply's typed arrays are in `transfer`.
+// The reply carries the read and parse times (WorkerTiming) for the page's
+// performance measures.
 // Cost: O(text) on the worker's thread.
 import { parseReply } from '../../scene/wire';
 import type { ParseReply, ParseRequest } from './parser';
@@ -14,13 +16,16 @@ import type { ParseReply, ParseRequest } from './parser';
 export async function answer(req: ParseRequest): Promise<{ reply: ParseReply; transfer: Transferable[] }> {
   const { id, text, name } = req;
   let source: string;
+  const t0 = performance.now();
   try {
     source = typeof text === 'string' ? text : await text.text();
   } catch (err) {
     return { reply: { id, ok: false, errors: [{ path: '(root)', message: `could not be read (${err instanceof Error ? err.message : String(err)})` }] }, transfer: [] };
   }
+  const t1 = performance.now();
   const r = parseReply(source, name);
+  const timing = { readMs: t1 - t0, parseMs: performance.now() - t1 };
   if (!r.reply.ok) return { reply: { id, ...r.reply }, transfer: [] };
   const base = typeof text === 'string' ? new Blob([text], { type: 'application/json' }) : undefined;
-  return { reply: { id, ...r.reply, base }, transfer: r.transfer };
+  return { reply: { id, ...r.reply, base, timing }, transfer: r.transfer };
 }
