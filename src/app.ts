@@ -152,13 +152,13 @@ export class Studio implements ActionHost {
   /** Opens the start scene (`?scene=`, else this tab's autosave, else the default example) and starts the loop. */
   async start(search: string): Promise<void> {
     void listExamples().then((list) => this.toolbar.setExamples(list));
-    void this.tool.load().then(() => this.requestDraw());
+    void this.tool.load().then(() => this.requestDraw()); this.inspector.preload(); // pointer half now, inspector fields at idle
     this.keeper = await WorkKeeper.open(this.store, (st) => this.autosaveView.show(st));
     const url = new URLSearchParams(search).get('scene');
     const errors: string[] = [];
     if (url) errors.push(...(await this.files.loadUrl(url)) ?? []);
     else {
-      const r = await this.keeper.restore();
+      const r = await this.keeper.restore((text, name) => this.files.parseOffPage(text, name)); // big bases parse on the worker
       if (r.kind === 'restored') this.status.show([r.message, ...r.warnings].join(' '), 6000);
       else if (r.kind === 'failed') errors.push(r.message);
       else if (r.kind === 'legacy' && this.files.loadText(r.text, r.source, { frame: r.frame, selection: r.selection }) === null) {
