@@ -15,6 +15,7 @@ import { readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { MODES, type Mode, Timeline } from '../../src/anim';
 import { createEngine, parseScene } from '../../src/scene';
+import { random } from './random';
 
 const root = join(import.meta.dirname, '../..');
 const scenes = join(root, 'public/scenes');
@@ -49,17 +50,6 @@ export function digest(file: string, mode: Mode): string {
     hash.update(new Uint8Array(world.buffer));
   }
   return hash.digest('hex');
-}
-
-/** A small deterministic generator (mulberry32). */
-function random(seed: number): () => number {
-  let a = seed;
-  return () => {
-    a = (a + 0x6d2b79f5) | 0;
-    let t = Math.imul(a ^ (a >>> 15), 1 | a);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
 }
 
 /** 40 random timelines (random affine keys, uneven spacing, 1 to 7 keys), from a fixed seed. */

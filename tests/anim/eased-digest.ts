@@ -15,19 +15,11 @@ import { createHash } from 'node:crypto';
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { type Ease, Engine, MODES, type Mode, Timeline } from '../../src/anim';
+import { random } from './random';
+
+export { random };
 
 export const EASED_SNAPSHOT = join(import.meta.dirname, 'data/eased-snapshot.json');
-
-/** A small deterministic generator (mulberry32). */
-export function random(seed: number): () => number {
-  let a = seed;
-  return () => {
-    a = (a + 0x6d2b79f5) | 0;
-    let t = Math.imul(a ^ (a >>> 15), 1 | a);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const PRESETS: Ease[] = ['linear', 'hold', 'ease', 'ease-in', 'ease-out', 'ease-in-out'];
 
