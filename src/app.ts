@@ -256,11 +256,11 @@ export class Studio implements ActionHost {
     const s = this.store.session;
     if (!s) return;
     const e = s.engine;
-    // Measure the canvas first, while the layout is clean (the panels below write to the DOM).
-    const canvas = this.layout.canvas;
-    if (this.renderer.needsRedraw() || canvas.clientWidth !== this.width || canvas.clientHeight !== this.height) {
-      this.width = canvas.clientWidth;
-      this.height = canvas.clientHeight;
+    // Measure the canvas first (needsRedraw does), while the layout is clean: the panels below write to the DOM.
+    const r = this.renderer;
+    if (r.needsRedraw() || r.measuredWidth !== this.width || r.measuredHeight !== this.height) {
+      this.width = r.measuredWidth;
+      this.height = r.measuredHeight;
       this.dirty = true;
     }
     this.transport.advance();

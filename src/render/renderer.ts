@@ -123,6 +123,16 @@ export class Renderer {
     return true;
   }
 
+  /** The canvas's CSS width as the last resize() / needsRedraw() measured it (-1 before). */
+  get measuredWidth(): number {
+    return this.cssWidth;
+  }
+
+  /** The canvas's CSS height as the last resize() / needsRedraw() measured it (-1 before). */
+  get measuredHeight(): number {
+    return this.cssHeight;
+  }
+
   /** Whether the next frame must be drawn even if nothing in the scene changed (resize, restore, new meshes); measures the canvas (resize). */
   needsRedraw(): boolean {
     this.resize();
