@@ -68,19 +68,28 @@ const frameAt = (k: number) => (k * 0.37) % ((KEYS - 1) * SPACING);
 /** The eases of the eased scene, key k of object i taking EASES[(i + k) % 5]. */
 const EASES: Ease[] = ['ease', 'ease-in', 'ease-out', 'ease-in-out', [0.3, -0.4, 0.6, 1.5]];
 
-function buildEngine(all: Pose[][], eased = false): Engine {
+/** Key k of object i as a Timeline key. */
+function keyInput(m: Float64Array, p: Pose, k: number, ease: Ease) {
+  return { frame: k * SPACING, matrix: composeTransform(m, Float64Array.from(p.t), Float64Array.from(p.q), Float64Array.from([p.s[0], 0, 0, 0, p.s[1], 0, 0, 0, p.s[2]])), ease };
+}
+
+/**
+ * The linear scene and the eased scene (the same poses), their timelines
+ * built interleaved, object by object: built one scene after the other,
+ * whichever came first got the better heap placement and ran ~10% faster
+ * even in step mode, which ignores eases (so step's eased / linear is the
+ * control: it reads 1.0 within noise).
+ */
+function buildEngines(all: Pose[][]): [Engine, Engine] {
   const m = new Float64Array(16);
-  const nodes: EngineNode[] = all.map((keys, i) => ({
-    name: `o${i}`,
-    parent: parentOf(i),
-    mode: null,
-    timeline: new Timeline(keys.map((p, k) => ({
-      frame: k * SPACING,
-      matrix: composeTransform(m, Float64Array.from(p.t), Float64Array.from(p.q), Float64Array.from([p.s[0], 0, 0, 0, p.s[1], 0, 0, 0, p.s[2]])),
-      ease: eased ? EASES[(i + k) % EASES.length] : 'linear',
-    }))),
-  }));
-  return new Engine(nodes, { start: 0, end: (KEYS - 1) * SPACING, fps: FPS, mode: 'polar-slerp' });
+  const linear: EngineNode[] = [];
+  const eased: EngineNode[] = [];
+  all.forEach((keys, i) => {
+    linear.push({ name: `o${i}`, parent: parentOf(i), mode: null, timeline: new Timeline(keys.map((p, k) => keyInput(m, p, k, 'linear'))) });
+    eased.push({ name: `o${i}`, parent: parentOf(i), mode: null, timeline: new Timeline(keys.map((p, k) => keyInput(m, p, k, EASES[(i + k) % EASES.length]))) });
+  });
+  const options = { start: 0, end: (KEYS - 1) * SPACING, fps: FPS, mode: 'polar-slerp' as Mode };
+  return [new Engine(linear, options), new Engine(eased, options)];
 }
 
 function buildThree(all: Pose[][]): { mixer: THREE.AnimationMixer; scene: THREE.Scene } {
@@ -255,8 +264,7 @@ function sampledWindow(loop: Loop, frames: number): void {
 export async function run(): Promise<BenchReport> {
   const loadBefore = loadavg()[0];
   const all = poses(random(42));
-  const engine = buildEngine(all);
-  const easedEngine = buildEngine(all, true);
+  const [engine, easedEngine] = buildEngines(all);
   const three = buildThree(all);
   const modes = {} as Record<Mode, { nsPerObject: number; bytesPerFrame: number }>;
   const eased = {} as Record<Mode, { nsPerObject: number; bytesPerFrame: number; ratio: number }>;
@@ -300,7 +308,7 @@ export async function run(): Promise<BenchReport> {
     notes: [
       `three.js ratio (our polar-slerp speed / three.js speed): best rounds ${threeRatio}x; median of ${ROUNDS} paired rounds (the two loops alternating in ${PAIR_CHUNKS} chunks of ${PAIR_FRAMES} frames) ${threeRatioMedian}x (range ${threeRatioRange[0]}x to ${threeRatioRange[1]}x)`,
       `keys per timeline, 10 to 10,000: slowest / fastest ns/object = ${flatRatio}x (goal <= 1.3x)`,
-      `eased: keys cycle through ${EASES.map((e) => JSON.stringify(e)).join(', ')}; step ignores eases; the goal is eased / linear <= 1.2x`,
+      `eased: keys cycle through ${EASES.map((e) => JSON.stringify(e)).join(', ')}; step ignores eases (its ratio is the control: heap placement and noise); the goal is eased / linear <= 1.2x`,
       `load average (1 min) ${round(loadBefore)} at the start, ${round(loadavg()[0])} at the end, on ${availableParallelism()} cores`,
       `ns/object: best of ${ROUNDS} interleaved rounds in process CPU time, a full GC before each; bytes/frame: all allocations in the frame loop (sampling heap profiler, 2,000 frames)`,
     ],

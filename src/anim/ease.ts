@@ -6,12 +6,13 @@
 // cubic-bezier (math/bezier.ts). The spatial path of each mode is unchanged.
 // Invariants: an Ease held by a Timeline is a string preset or a frozen
 // 4-tuple of finite numbers in range (toEase copies and freezes).
-// Packed eases (packEases): EASE_STRIDE numbers per key, the kind then, for
-// a bezier, the prepared curve (math/bezier.ts: coefficients and the guess
-// table), so that evaluation is a table lookup and about one Newton step.
+// Packed eases (packEases): per key a marker (linear, hold) or the bezier's
+// prepared curve (math/bezier.ts: coefficients, guess table, certified
+// intervals), one shared array per distinct curve, so that evaluation is a
+// table lookup and one Newton step in a few cache-hot arrays.
 // Comparing eases and the eased parameter for drawing live in easeshape.ts
 // (so the studio's first load, which needs neither, leaves them out).
-// Cost: checks O(1); packing O(keys) (17 solves per bezier key).
+// Cost: checks O(1); packing O(keys) plus ~650 solves per curve not seen before.
 import { BEZIER_PREPARED, bezierPrepare } from '../math';
 
 /** The named eases. */
@@ -46,30 +47,53 @@ export const CURVE_WHAT = '[x1, y1, x2, y2] with x1, x2 in [0, 1] and y1, y2 in 
 
 const CURVE_NAMES = ['x1', 'y1', 'x2', 'y2'];
 
-/** Packed ease kinds (keys.ts): the segment is linear, held, or a bezier curve. */
-export const EASE_LINEAR = 0;
-export const EASE_HOLD = 1;
-export const EASE_BEZIER = 2;
+/**
+ * Packed eases (packEases): one entry per key, LINEAR_CURVE, HOLD_CURVE (two
+ * empty markers, told apart by identity) or the bezier's prepared curve
+ * (math/bezier.ts bezierPrepare), shared by every key with the same curve.
+ */
+export const LINEAR_CURVE = new Float64Array(0);
+export const HOLD_CURVE = new Float64Array(0);
 
-/** Numbers per key in packed eases: the kind, then the prepared curve. */
-export const EASE_STRIDE = 1 + BEZIER_PREPARED;
+/** Prepared curves of the CSS presets, made on first use and kept. */
+const presetCurves = new Map<string, Float64Array>();
+/** Prepared custom curves by their four numbers, at most CUSTOM_MEMO, oldest dropped first. */
+const customCurves = new Map<string, Float64Array>();
+const CUSTOM_MEMO = 256;
 
 /**
- * Packs one entry per key into `out` (resized when needed) and returns it:
- * at k·EASE_STRIDE the kind, from k·EASE_STRIDE + 1 the prepared curve of a
- * bezier ease (zeros otherwise).
+ * The prepared curve of a bezier ease (read-only; shared). Keys with the
+ * same curve share one array, so playback of many eased keys touches a few
+ * hot arrays, not one table per key. Custom curves are remembered up to
+ * CUSTOM_MEMO at a time (timelines keep theirs alive; the memo only saves
+ * preparing one again).
  */
-export function packEases(out: Float64Array, eases: readonly Ease[]): Float64Array {
+export function preparedCurve(e: EasePreset | EaseCurve): Float64Array {
+  const preset = typeof e === 'string';
+  const c = preset ? CSS_EASES[e as keyof typeof CSS_EASES] : e;
+  if (!c) throw new RangeError(`no curve for the ease ${String(e)}`);
+  const memo = preset ? presetCurves : customCurves;
+  const name = preset ? e : `${c[0]},${c[1]},${c[2]},${c[3]}`;
+  let curve = memo.get(name);
+  if (curve) return curve;
+  curve = bezierPrepare(new Float64Array(BEZIER_PREPARED), 0, c[0], c[1], c[2], c[3]);
+  if (!preset && customCurves.size >= CUSTOM_MEMO) customCurves.delete(customCurves.keys().next().value as string);
+  memo.set(name, curve);
+  return curve;
+}
+
+/**
+ * Packs one entry per key into `out` (its length set to the keys') and
+ * returns it: LINEAR_CURVE, HOLD_CURVE or the key's prepared curve.
+ */
+export function packEases(out: Float64Array[], eases: readonly Ease[]): Float64Array[] {
   const n = eases.length;
-  const data = out.length === n * EASE_STRIDE ? out : new Float64Array(n * EASE_STRIDE);
-  data.fill(0);
+  out.length = n;
   for (let k = 0; k < n; k++) {
-    const o = k * EASE_STRIDE;
-    const c = easeCurve(eases[k]);
-    data[o] = easeKind(eases[k]);
-    if (c) bezierPrepare(data, o + 1, c[0], c[1], c[2], c[3]);
+    const e = eases[k];
+    out[k] = e === 'linear' ? LINEAR_CURVE : e === 'hold' ? HOLD_CURVE : preparedCurve(e);
   }
-  return data;
+  return out;
 }
 
 /** Whether `v` is a preset name. */
@@ -117,9 +141,4 @@ export function toEase(v: Ease): Ease {
 export function easeCurve(e: Ease): EaseCurve | null {
   if (typeof e !== 'string') return e;
   return e === 'linear' || e === 'hold' ? null : CSS_EASES[e];
-}
-
-/** The packed kind of an ease (EASE_LINEAR, EASE_HOLD or EASE_BEZIER). */
-export function easeKind(e: Ease): number {
-  return e === 'linear' ? EASE_LINEAR : e === 'hold' ? EASE_HOLD : EASE_BEZIER;
 }

@@ -18,7 +18,6 @@
 // key whose neighbourhood changed (a block of moved keys: its keys and the
 // two around each end); no polar decomposition.
 import type { Ease } from './ease';
-import { EASE_STRIDE } from './ease';
 import { ARC, Q, QIN, QOUT, STRIDE, align, packArc, packSingle, packTangents, type PackMemo } from './keys';
 import type { Timeline } from './timeline';
 
@@ -34,7 +33,7 @@ interface TimelineState {
   eases: Ease[];
   data: Float64Array;
   readonly memo: PackMemo;
-  easeData: Float64Array;
+  easeCurves: Float64Array[];
   anyEase: boolean;
   stale: boolean;
   prepare(): void;
@@ -54,7 +53,7 @@ export interface RetimeBase {
   /** Per key: whether alignment negated its quaternion in `data`. */
   readonly flips: Uint8Array;
   /** packEases' output for the keys, or empty when every key is linear. */
-  readonly easeData: Float64Array;
+  readonly easeCurves: readonly Float64Array[];
   /** What a retimed timeline holds (capacity: every key); the timeline adopts it. */
   readonly work: RetimeWork;
 }
@@ -67,7 +66,7 @@ export interface RetimeWork {
   readonly data: Float64Array;
   readonly flips: Uint8Array;
   readonly frames: Float64Array;
-  readonly easeData: Float64Array;
+  readonly easeCurves: Float64Array[];
 }
 
 /**
@@ -78,12 +77,12 @@ export function retimeBase(t: Timeline): RetimeBase {
   const p = state(t);
   if (p.stale || p.memo.flips.length !== p.keyFrames.length) p.prepare();
   const n = p.keyFrames.length;
-  const easeData = p.anyEase ? p.easeData.slice(0, n * EASE_STRIDE) : new Float64Array(0);
+  const easeCurves = p.anyEase ? p.easeCurves.slice(0, n) : [];
   const work: RetimeWork = {
     keyFrames: [], matrices: [], eases: [],
-    data: new Float64Array(n * STRIDE), flips: new Uint8Array(n), frames: new Float64Array(n), easeData: new Float64Array(easeData.length),
+    data: new Float64Array(n * STRIDE), flips: new Uint8Array(n), frames: new Float64Array(n), easeCurves: easeCurves.slice(),
   };
-  return { frames: p.keyFrames.slice(), matrices: p.matrices.slice(), eases: p.eases.slice(), data: p.data.slice(0, n * STRIDE), flips: p.memo.flips.slice(0, n), easeData, work };
+  return { frames: p.keyFrames.slice(), matrices: p.matrices.slice(), eases: p.eases.slice(), data: p.data.slice(0, n * STRIDE), flips: p.memo.flips.slice(0, n), easeCurves, work };
 }
 
 /**
@@ -119,14 +118,17 @@ export function retime(t: Timeline, base: RetimeBase, order: ArrayLike<number>, 
   s.memo.flips = w.flips.subarray(0, count);
   s.memo.frames = w.frames.subarray(0, count);
   s.anyEase = eased;
-  if (eased) s.easeData = w.easeData.subarray(0, count * EASE_STRIDE);
+  if (eased) {
+    w.easeCurves.length = count;
+    s.easeCurves = w.easeCurves;
+  }
   s.edited();
   s.stale = false;
 }
 
 /**
  * Packs base keys order[0..count) at frames[0..count) into base.work's
- * data, flips, frames and easeData (the first `count` keys of each).
+ * data, flips, frames and easeCurves (the first `count` keys of each).
  */
 function packRetimed(base: RetimeBase, order: ArrayLike<number>, frames: ArrayLike<number>, count: number): void {
   const { data, flips, frames: at } = base.work;
@@ -166,12 +168,9 @@ function copyKeys(base: RetimeBase, order: ArrayLike<number>, count: number): vo
     const o = k * STRIDE + Q;
     for (let i = 0; i < 4; i++) data[o + i] = -1 * data[o + i];
   }
-  if (base.easeData.length === 0) return;
-  const e = base.work.easeData;
-  for (let k = 0; k < count; k++) {
-    const src = order[k] * EASE_STRIDE, dst = k * EASE_STRIDE;
-    for (let i = 0; i < EASE_STRIDE; i++) e[dst + i] = base.easeData[src + i];
-  }
+  if (base.easeCurves.length === 0) return;
+  const e = base.work.easeCurves;
+  for (let k = 0; k < count; k++) e[k] = base.easeCurves[order[k]];
 }
 
 /** Whether key k (base key order[k]) has the base's neighbours, at the base's distances, with the base's aligned quaternions. */

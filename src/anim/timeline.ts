@@ -20,7 +20,7 @@
 import type { Mode } from './mode';
 import { M, STRIDE, packKeys, packMemo } from './keys';
 import { type Segment, runKernel } from './kernels';
-import { type Ease, EASE_BEZIER, EASE_HOLD, EASE_STRIDE, packEases, toEase } from './ease';
+import { type Ease, HOLD_CURVE, LINEAR_CURVE, packEases, toEase } from './ease';
 import { bezierEaseAt } from '../math';
 
 /**
@@ -63,15 +63,18 @@ export class Timeline {
    */
   heldKey = 0;
   // anim/retime.ts reads and writes keyFrames, matrices, eases, data, memo,
-  // easeData, anyEase, stale, prepare() and edited() by name (its TimelineState).
+  // easeCurves, anyEase, stale, prepare() and edited() by name (its TimelineState).
   private keyFrames: number[] = [];
   private matrices: Float64Array[] = [];
   private eases: Ease[] = [];
   private data: Float64Array = new Float64Array(0);
   /** What packKeys keeps of the last packing (lets it reuse decompositions and tangents). */
   private readonly memo = packMemo();
-  /** Packed eases (ease.ts packEases), filled only when some key is eased. */
-  private easeData: Float64Array = new Float64Array(0);
+  /** Packed eases (ease.ts packEases: a marker or a shared prepared curve per key), filled only when some key is eased. */
+  private easeCurves: Float64Array[] = [];
+  /** The key whose ease `curve` holds (-1: none yet), so sequential playback reads no per-key array. */
+  private curveKey = -1;
+  private curve: Float64Array = LINEAR_CURVE;
   private cursor = 0;
   private stale = true;
   /** Whether any key has an ease other than linear (set when packing). */
@@ -101,7 +104,8 @@ export class Timeline {
     t.eases = eases;
     t.data = data;
     t.anyEase = t.eased;
-    if (t.anyEase) t.easeData = packEases(t.easeData, eases);
+    if (t.anyEase) t.easeCurves = packEases(t.easeCurves, eases);
+    t.curveKey = -1;
     t.stale = false;
     return t;
   }
@@ -272,12 +276,14 @@ export class Timeline {
     seg.t = (frame - frames[k]) / seg.h;
     let over = false;
     if (this.anyEase) {
-      const e = this.easeData;
-      const o = k * EASE_STRIDE;
-      const kind = e[o];
-      if (kind === EASE_HOLD) return this.hold(out, k);
-      if (kind === EASE_BEZIER) {
-        ease(seg, e, o + 1);
+      if (k !== this.curveKey) {
+        this.curveKey = k;
+        this.curve = this.easeCurves[k];
+      }
+      const curve = this.curve;
+      if (curve === HOLD_CURVE) return this.hold(out, k);
+      if (curve !== LINEAR_CURVE) {
+        ease(seg, curve, 0);
         over = !(seg.t >= 0 && seg.t <= 1);
       }
     }
@@ -331,13 +337,15 @@ export class Timeline {
   private edited(): void {
     this.version++;
     this.stale = true;
+    this.curveKey = -1;
     if (this.cursor >= this.keyFrames.length - 1) this.cursor = 0;
   }
 
   private prepare(): void {
     this.data = packKeys(this.data, this.keyFrames, this.matrices, this.memo);
     this.anyEase = this.eased;
-    if (this.anyEase) this.easeData = packEases(this.easeData, this.eases);
+    if (this.anyEase) this.easeCurves = packEases(this.easeCurves, this.eases);
+    this.curveKey = -1;
     this.stale = false;
   }
 }

@@ -3,10 +3,13 @@
 // input u is mapped by solving x(s) = u for the curve parameter s and
 // returning y(s). Curves are stored as six polynomial coefficients,
 //   x(s) = ((ax·s + bx)·s + cx)·s,  y(s) = ((ay·s + by)·s + cy)·s,
-// at an offset in any number array (so key data packs them in place); the
-// prepared form adds a table of s and ds/du at u = j/16, from which a cubic
-// Hermite guess and one Newton step usually finish the solve (for per-frame
-// use: about a quarter of the plain solver's cost).
+// at an offset in any number array; the prepared form (bezierPrepare) adds
+// a table of s and ds/du at u = j/64 and one flag per interval. Where the
+// flag is set, a cubic Hermite guess from the table and one Newton step that
+// takes its slope from the same Hermite (no division) finish the solve;
+// the flag is set only where that matched the plain solver to 1e-12 in y at
+// nine samples across the interval (all but the few intervals next to a
+// flat spot of x, e.g. ease-in's end, ease-out's start).
 // Invariants: with x1, x2 in [0, 1], x(s) is non-decreasing on [0, 1] (its
 // derivative is a non-negative quadratic there), so the root is bracketed
 // and unique up to flat spots; the solver keeps the bracket [lo, hi] and
@@ -15,14 +18,17 @@
 // (|y'| <= 9 for y1, y2 in [-1, 2]), except where x(s) is so flat that
 // rounding in x alone moves y by more (|dy/du|·1e-16 > 1e-9: within ~1e-14
 // of u = 1 on curves with x2 ~ 1, or at an inner flat spot, x1 = 1, x2 = 0).
-// The prepared path accepts its Newton step only when a second residual
-// shows the step below the same tolerance, else it runs the bracketed loop
-// inside the table interval. u <= 0 gives exactly 0, u >= 1 exactly 1.
+// In an interval without the flag the prepared path accepts its Newton step
+// only when a second residual shows the step below the same tolerance, else
+// it runs the bracketed loop inside the table interval. u <= 0 gives
+// exactly 0, u >= 1 exactly 1.
 // bezierEaseAt works in place on a { t } object, so that per-frame callers pass
 // and get no double across a call (V8 boxes those where it does not inline).
 // Cost: plain solve about 4-5 Newton steps (~6 multiply-adds and a division
-// each) for the presets, at most BEZIER_MAX_ITERATIONS; prepared: a table
-// lookup, one Newton step and one more residual; no allocation.
+// each) for the presets, at most BEZIER_MAX_ITERATIONS; prepared, flagged
+// interval: a table lookup and ~30 multiply-adds, no division; otherwise
+// one Newton step and one more residual, rarely the loop; no allocation.
+// Preparing costs ~650 plain solves (the certification), once per curve.
 
 /** Numbers a curve takes in a coefficient array. */
 export const BEZIER_COEFFICIENTS = 6;
@@ -114,19 +120,31 @@ export function bezierEase(c: ArrayLike<number>, o: number, u: number): number {
   return ((c[o + 3] * s + c[o + 4]) * s + c[o + 5]) * s;
 }
 
-/** Intervals of the prepared table (u = j / 16). */
-export const BEZIER_TABLE_INTERVALS = 16;
-/** Numbers a prepared curve takes: the coefficients, then s and ds/du·(1/16) at each of the 17 nodes. */
-export const BEZIER_PREPARED = BEZIER_COEFFICIENTS + 2 * (BEZIER_TABLE_INTERVALS + 1);
+/** Intervals of the prepared table (u = j / 64). */
+export const BEZIER_TABLE_INTERVALS = 64;
 const N = BEZIER_TABLE_INTERVALS;
+/** Offset of the table in a prepared curve: s and ds/du·(1/64) at each of the 65 nodes. */
+const TABLE = BEZIER_COEFFICIENTS;
+/** Offset of the per-interval flags: 1 where the one-step path was certified, else 0. */
+const FLAGS = TABLE + 2 * (N + 1);
+/** Numbers a prepared curve takes: the coefficients, the node table, one flag per interval. */
+export const BEZIER_PREPARED = FLAGS + N;
 /** The prepared path's Newton step must be this small for its derivative to stand for the root's. */
 const GUESS_STEP = 1e-6;
+/** Samples per interval when certifying it (t = k / CERTIFY_SAMPLES, both ends included). */
+const CERTIFY_SAMPLES = 8;
+/** A certified interval's one-step results are within this of the plain solver's at every sample. */
+const CERTIFY_TOLERANCE = 1e-12;
 
 /**
- * Writes the prepared curve (coefficients, then the table of s and the
- * slope ds/du, scaled by the interval 1/16, at u = j/16) at out[o..o + 40)
- * and returns out. A node where x is flat (slope unbounded) gets the
- * neighbouring secant instead; such intervals fall back to the loop.
+ * Writes the prepared curve at out[o..o + BEZIER_PREPARED) and returns out:
+ * the coefficients; the table of s and the slope ds/du (scaled by the
+ * interval 1/64) at u = j/64 (a node where x is flat, slope unbounded, gets
+ * the neighbouring secant instead); then per interval a flag, 1 when the
+ * one-step path (Hermite guess, one Newton step with the interpolated slope)
+ * matches the plain solver to 1e-12 in y at 9 samples across the interval.
+ * The flag is 0 near flat spots of x, where the guess is poor; those
+ * intervals take the checked path. Cost: about 650 plain solves.
  */
 export function bezierPrepare<T extends { [i: number]: number }>(out: T, o: number, x1: number, y1: number, x2: number, y2: number): T {
   bezierCoefficients(out, o, x1, y1, x2, y2);
@@ -136,16 +154,33 @@ export function bezierPrepare<T extends { [i: number]: number }>(out: T, o: numb
     const s = nodes[j];
     const dx = (3 * c[0] * s + 2 * c[1]) * s + c[2];
     const secant = (nodes[Math.min(N, j + 1)] - nodes[Math.max(0, j - 1)]) / (Math.min(N, j + 1) - Math.max(0, j - 1));
-    out[o + BEZIER_COEFFICIENTS + 2 * j] = s;
-    out[o + BEZIER_COEFFICIENTS + 2 * j + 1] = dx > 1e-6 ? 1 / (dx * N) : secant;
+    out[o + TABLE + 2 * j] = s;
+    out[o + TABLE + 2 * j + 1] = dx > 1e-6 ? 1 / (dx * N) : secant;
   }
+  for (let j = 0; j < N; j++) out[o + FLAGS + j] = 1;
+  for (let j = 0; j < N; j++) out[o + FLAGS + j] = certified(out, o, j) ? 1 : 0;
   return out;
 }
 
 /**
- * bezierEase for a prepared curve at c[o..]: a cubic Hermite guess from the
- * table, one Newton step, accepted when the next residual's step is below
- * BEZIER_S_TOLERANCE; otherwise the bracketed loop inside the table interval.
+ * Whether interval j of the prepared curve at c[o..] (its flag set to 1)
+ * gives the plain solver's y at every sample across it.
+ */
+function certified(c: { [i: number]: number }, o: number, j: number): boolean {
+  for (let k = 0; k <= CERTIFY_SAMPLES; k++) {
+    const u = (j + Math.min(k / CERTIFY_SAMPLES, 1 - 2 ** -20)) / N;
+    if (!(u > 0 && u < 1)) continue;
+    const fast = bezierEasePrepared(c as ArrayLike<number>, o, u);
+    if (!(Math.abs(fast - bezierEase(c as ArrayLike<number>, o, u)) <= CERTIFY_TOLERANCE)) return false;
+  }
+  return true;
+}
+
+/**
+ * bezierEase for a prepared curve at c[o..]: in a certified interval the
+ * one-step path; elsewhere a Hermite guess and one Newton step, accepted when
+ * the next residual's step is below BEZIER_S_TOLERANCE, otherwise the
+ * bracketed loop inside the table interval.
  */
 export function bezierEasePrepared(c: ArrayLike<number>, o: number, u: number): number {
   held.t = u;
@@ -172,28 +207,57 @@ export function bezierEaseAt(ref: { t: number }, c: ArrayLike<number>, o: number
   }
   const ax = c[o], bx = c[o + 1], cx = c[o + 2];
   const f = u * N;
-  const j = Math.floor(f);
+  const j = f | 0;
   const t = f - j;
-  const p = o + BEZIER_COEFFICIENTS + 2 * j;
-  const lo = c[p], hi = c[p + 2];
+  const p = o + TABLE + 2 * j;
+  const lo = c[p], m0 = c[p + 1], hi = c[p + 2], m1 = c[p + 3];
   const t2 = t * t, t3 = t2 * t;
-  let s = (2 * t3 - 3 * t2 + 1) * lo + (t3 - 2 * t2 + t) * c[p + 1] + (3 * t2 - 2 * t3) * hi + (t3 - t2) * c[p + 3];
+  const s = (2 * t3 - 3 * t2 + 1) * lo + (t3 - 2 * t2 + t) * m0 + (3 * t2 - 2 * t3) * hi + (t3 - t2) * m1;
+  const ay = c[o + 3], by = c[o + 4], cy = c[o + 5];
+  if (c[o + FLAGS + j] === 1) {
+    // Certified: one Newton step d = -(x(s) - u)·ds/du, the slope from the
+    // Hermite for 1 / x'(s), and y(s + d) to first order, y(s) + y'(s)·d
+    // (d is below ~1e-6 here, so the rest is below the certified 1e-12).
+    const slope = ((6 * t2 - 6 * t) * (lo - hi) + (3 * t2 - 4 * t + 1) * m0 + (3 * t2 - 2 * t) * m1) * N;
+    const y = ((ay * s + by) * s + cy) * s;
+    const dy = (3 * ay * s + 2 * by) * s + cy;
+    ref.t = y - dy * ((((ax * s + bx) * s + cx) * s - u) * slope);
+    return;
+  }
+  root.u = u;
+  root.s = s;
+  checkedSolve(c, o, p);
+  const solved = root.s;
+  ref.t = ((ay * solved + by) * solved + cy) * solved;
+}
+
+/**
+ * The prepared path outside certified intervals (kept out of bezierEaseAt so
+ * the hot function stays small enough to inline): from the guess root.s for
+ * root.u in the table interval at c[p..], one Newton step accepted when the
+ * next residual's step is below BEZIER_S_TOLERANCE, else the bracketed loop;
+ * leaves s in root.s. Numbers travel in `root`, so no double is boxed.
+ */
+function checkedSolve(c: ArrayLike<number>, o: number, p: number): void {
+  const ax = c[o], bx = c[o + 1], cx = c[o + 2];
+  const u = root.u;
+  const lo = c[p], hi = c[p + 2];
+  let s = root.s;
   if (!(s >= lo)) s = lo;
   if (!(s <= hi)) s = hi;
   const inv = 1 / ((3 * ax * s + 2 * bx) * s + cx);
   const s1 = s - (((ax * s + bx) * s + cx) * s - u) * inv;
   const step = (((ax * s1 + bx) * s1 + cx) * s1 - u) * inv;
   const d = s1 - s;
-  let solved = s1 - step;
-  if (!(step < BEZIER_S_TOLERANCE && step > -BEZIER_S_TOLERANCE && d < GUESS_STEP && d > -GUESS_STEP && solved >= 0 && solved <= 1)) {
-    root.u = u;
-    root.lo = Math.max(0, lo - 1e-9);
-    root.hi = Math.min(1, hi + 1e-9);
-    root.s = s;
-    solveIn(c, o, root);
-    solved = root.s;
+  const solved = s1 - step;
+  if (step < BEZIER_S_TOLERANCE && step > -BEZIER_S_TOLERANCE && d < GUESS_STEP && d > -GUESS_STEP && solved >= 0 && solved <= 1) {
+    root.s = solved;
+    return;
   }
-  ref.t = ((c[o + 3] * solved + c[o + 4]) * solved + c[o + 5]) * solved;
+  root.lo = Math.max(0, lo - 1e-9);
+  root.hi = Math.min(1, hi + 1e-9);
+  root.s = s;
+  solveIn(c, o, root);
 }
 
 const scratch = new Float64Array(BEZIER_COEFFICIENTS);

@@ -7,8 +7,12 @@
 // jumps back, seeks, whole frames), local and world matrices after each
 // update().
 // tests/anim/data/eased-snapshot.json was written by this file's command
-// from the code BEFORE the evaluation hot path was optimised (commit 7117be8):
 //   npx tsx tests/anim/eased-digest.ts --write
+// first from the code before the evaluation hot path was optimised (commit
+// 7117be8), then once more on purpose when the prepared bezier solver
+// changed (64-interval table, certified one-step intervals): that moved the
+// eased matrices by at most 5.8e-11 (of 1.5 million numbers, 107,507
+// changed in their last bits; step mode's digests stayed the same).
 // Never regenerate it to make a failing test pass: a difference means eased
 // (or linear) evaluation changed its output.
 import { createHash } from 'node:crypto';

@@ -155,12 +155,33 @@ describe('bezierSolve and bezierEase', () => {
 describe('bezierPrepare and bezierEasePrepared', () => {
   const prepared = (x1: number, y1: number, x2: number, y2: number) => bezierPrepare(new Float64Array(BEZIER_PREPARED), 0, x1, y1, x2, y2);
 
-  it('writes the coefficients and a table of s at u = j/16, returning out', () => {
+  it('writes the coefficients, a table of s at u = j/64 and a flag per interval, returning out', () => {
     const out = new Float64Array(3 + BEZIER_PREPARED);
     expect(bezierPrepare(out, 3, 0.42, 0, 0.58, 1)).toBe(out);
     expect(Array.from(out.subarray(3, 9))).toEqual(Array.from(coefficients(0.42, 0, 0.58, 1)));
-    expect(BEZIER_PREPARED).toBe(6 + 2 * 17);
-    expect([out[3 + 6], out[3 + 6 + 16], out[3 + 6 + 32]]).toEqual([0, 0.5, 1]);
+    expect(BEZIER_PREPARED).toBe(6 + 2 * 65 + 64);
+    expect([out[3 + 6], out[3 + 6 + 64], out[3 + 6 + 128]]).toEqual([0, 0.5, 1]);
+    // ease-in-out is smooth everywhere: every interval takes the one-step path.
+    expect(Array.from(out.subarray(3 + 136, 3 + 200)).every((f) => f === 1)).toBe(true);
+  });
+
+  it('certifies no interval next to a flat end of x (ease-in: x2 = 1; ease-out: x1 = 0)', () => {
+    const flags = (x1: number, y1: number, x2: number, y2: number) => Array.from(prepared(x1, y1, x2, y2).subarray(136, 200));
+    const easeIn = flags(0.42, 0, 1, 1);
+    const easeOut = flags(0, 0, 0.58, 1);
+    expect(easeIn[63]).toBe(0);
+    expect(easeOut[0]).toBe(0);
+    expect(easeIn.slice(0, 32).every((f) => f === 1)).toBe(true);
+    expect(easeOut.slice(32).every((f) => f === 1)).toBe(true);
+  });
+
+  it('a certified interval agrees with the plain solver to 1e-10 between its samples too', () => {
+    fc.assert(fc.property(curve, fc.integer({ min: 0, max: 63 }), fc.double({ min: 0, max: 1, noNaN: true }), ([x1, y1, x2, y2], j, t) => {
+      const c = prepared(x1, y1, x2, y2);
+      const u = (j + t) / 64;
+      if (c[136 + j] !== 1 || !(u > 0 && u < 1)) return;
+      expect(Math.abs(bezierEasePrepared(c, 0, u) - bezierEase(c, 0, u))).toBeLessThan(1e-10);
+    }), { numRuns: 5000 });
   });
 
   it('agrees with an independent bisection to 1e-9 (where rounding in x allows it)', () => {
@@ -185,8 +206,8 @@ describe('bezierPrepare and bezierEasePrepared', () => {
     fc.assert(fc.property(curve, ([x1, y1, x2, y2]) => {
       const c = prepared(x1, y1, x2, y2);
       expect([bezierEasePrepared(c, 0, 0), bezierEasePrepared(c, 0, 1), bezierEasePrepared(c, 0, -1), bezierEasePrepared(c, 0, 2)]).toEqual([0, 1, 0, 1]);
-      for (let j = 1; j < 16; j++) {
-        const u = j / 16;
+      for (let j = 1; j < 64; j++) {
+        const u = j / 64;
         expect(Math.abs(bezierEasePrepared(c, 0, u) - reference(x1, y1, x2, y2, u))).toBeLessThan(tolerance(x1, y1, x2, y2, u));
       }
     }), { numRuns: 300 });
