@@ -12,7 +12,7 @@
 // table lookup and one Newton step in a few cache-hot arrays.
 // Comparing eases and the eased parameter for drawing live in easeshape.ts
 // (so the studio's first load, which needs neither, leaves them out).
-// Cost: checks O(1); packing O(keys) plus ~650 solves per curve not seen before.
+// Cost: checks O(1); packing O(keys) plus 65 solves per curve not seen before.
 import { BEZIER_PREPARED, bezierPrepare } from '../math';
 
 /** The named eases. */
@@ -62,7 +62,8 @@ const customCurves = new Map<string, Float64Array>();
 const CUSTOM_MEMO = 256;
 
 /**
- * The prepared curve of a bezier ease (read-only; shared). Keys with the
+ * The prepared curve of a bezier ease (shared: only the solver writes it, each
+ * interval's flag on first use). Keys with the
  * same curve share one array, so playback of many eased keys touches a few
  * hot arrays, not one table per key. Custom curves are remembered up to
  * CUSTOM_MEMO at a time (timelines keep theirs alive; the memo only saves

@@ -7,9 +7,11 @@
 // a table of s and ds/du at u = j/64 and one flag per interval. Where the
 // flag is set, a cubic Hermite guess from the table and one Newton step that
 // takes its slope from the same Hermite (no division) finish the solve;
-// the flag is set only where that matched the plain solver to 1e-12 in y at
-// nine samples across the interval (all but the few intervals next to a
-// flat spot of x, e.g. ease-in's end, ease-out's start).
+// the flag is set, on the interval's first use, only where that matched
+// the plain solver to 1e-12 in y at nine samples across the interval (all
+// but the few intervals next to a flat spot of x, e.g. ease-in's end,
+// ease-out's start). So a prepared curve is written once more after
+// bezierPrepare: each interval's flag, by the first evaluation in it.
 // Invariants: with x1, x2 in [0, 1], x(s) is non-decreasing on [0, 1] (its
 // derivative is a non-negative quadratic there), so the root is bracketed
 // and unique up to flat spots; the solver keeps the bracket [lo, hi] and
@@ -28,7 +30,7 @@
 // each) for the presets, at most BEZIER_MAX_ITERATIONS; prepared, flagged
 // interval: a table lookup and ~30 multiply-adds, no division; otherwise
 // one Newton step and one more residual, rarely the loop; no allocation.
-// Preparing costs ~650 plain solves (the certification), once per curve.
+// Preparing costs 65 plain solves, certifying an interval ~18, once each.
 
 /** Numbers a curve takes in a coefficient array. */
 export const BEZIER_COEFFICIENTS = 6;
@@ -125,12 +127,15 @@ export const BEZIER_TABLE_INTERVALS = 64;
 const N = BEZIER_TABLE_INTERVALS;
 /** Offset of the table in a prepared curve: s and ds/du·(1/64) at each of the 65 nodes. */
 const TABLE = BEZIER_COEFFICIENTS;
-/** Offset of the per-interval flags: 1 where the one-step path was certified, else 0. */
+/** Offset of the per-interval flags: CERTIFIED, REFUSED, or UNCHECKED until the interval is first used. */
 const FLAGS = TABLE + 2 * (N + 1);
 /** Numbers a prepared curve takes: the coefficients, the node table, one flag per interval. */
 export const BEZIER_PREPARED = FLAGS + N;
 /** The prepared path's Newton step must be this small for its derivative to stand for the root's. */
 const GUESS_STEP = 1e-6;
+const CERTIFIED = 1;
+const REFUSED = 0;
+const UNCHECKED = 2;
 /** Samples per interval when certifying it (t = k / CERTIFY_SAMPLES, both ends included). */
 const CERTIFY_SAMPLES = 8;
 /** A certified interval's one-step results are within this of the plain solver's at every sample. */
@@ -140,11 +145,14 @@ const CERTIFY_TOLERANCE = 1e-12;
  * Writes the prepared curve at out[o..o + BEZIER_PREPARED) and returns out:
  * the coefficients; the table of s and the slope ds/du (scaled by the
  * interval 1/64) at u = j/64 (a node where x is flat, slope unbounded, gets
- * the neighbouring secant instead); then per interval a flag, 1 when the
- * one-step path (Hermite guess, one Newton step with the interpolated slope)
- * matches the plain solver to 1e-12 in y at 9 samples across the interval.
- * The flag is 0 near flat spots of x, where the guess is poor; those
- * intervals take the checked path. Cost: about 650 plain solves.
+ * the neighbouring secant instead); then per interval a flag, UNCHECKED
+ * here. The first evaluation in an interval decides it (certify): CERTIFIED
+ * when the one-step path (Hermite guess, one Newton step with the Hermite
+ * slope) matches the plain solver to 1e-12 in y at 9 samples across the
+ * interval, else REFUSED (near flat spots of x, where the guess is poor;
+ * those take the checked path). The flag depends on the curve alone, so
+ * results do not depend on which intervals were visited first. Cost: 65
+ * plain solves; each interval's first use ~18 more.
  */
 export function bezierPrepare<T extends { [i: number]: number }>(out: T, o: number, x1: number, y1: number, x2: number, y2: number): T {
   bezierCoefficients(out, o, x1, y1, x2, y2);
@@ -157,13 +165,18 @@ export function bezierPrepare<T extends { [i: number]: number }>(out: T, o: numb
     out[o + TABLE + 2 * j] = s;
     out[o + TABLE + 2 * j + 1] = dx > 1e-6 ? 1 / (dx * N) : secant;
   }
-  for (let j = 0; j < N; j++) out[o + FLAGS + j] = 1;
-  for (let j = 0; j < N; j++) out[o + FLAGS + j] = certified(out, o, j) ? 1 : 0;
+  for (let j = 0; j < N; j++) out[o + FLAGS + j] = UNCHECKED;
   return out;
 }
 
+/** Decides the flag of interval j of the prepared curve at c[o..] (bezierPrepare leaves it UNCHECKED). */
+function certify(c: { [i: number]: number }, o: number, j: number): void {
+  c[o + FLAGS + j] = CERTIFIED;
+  c[o + FLAGS + j] = certified(c, o, j) ? CERTIFIED : REFUSED;
+}
+
 /**
- * Whether interval j of the prepared curve at c[o..] (its flag set to 1)
+ * Whether interval j of the prepared curve at c[o..] (its flag set to CERTIFIED)
  * gives the plain solver's y at every sample across it.
  */
 function certified(c: { [i: number]: number }, o: number, j: number): boolean {
@@ -214,7 +227,8 @@ export function bezierEaseAt(ref: { t: number }, c: ArrayLike<number>, o: number
   const t2 = t * t, t3 = t2 * t;
   const s = (2 * t3 - 3 * t2 + 1) * lo + (t3 - 2 * t2 + t) * m0 + (3 * t2 - 2 * t3) * hi + (t3 - t2) * m1;
   const ay = c[o + 3], by = c[o + 4], cy = c[o + 5];
-  if (c[o + FLAGS + j] === 1) {
+  if (c[o + FLAGS + j] === UNCHECKED) certify(c as { [i: number]: number }, o, j);
+  if (c[o + FLAGS + j] === CERTIFIED) {
     // Certified: one Newton step d = -(x(s) - u)·ds/du, the slope from the
     // Hermite for 1 / x'(s), and y(s + d) to first order, y(s) + y'(s)·d
     // (d is below ~1e-6 here, so the rest is below the certified 1e-12).

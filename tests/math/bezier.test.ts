@@ -161,12 +161,28 @@ describe('bezierPrepare and bezierEasePrepared', () => {
     expect(Array.from(out.subarray(3, 9))).toEqual(Array.from(coefficients(0.42, 0, 0.58, 1)));
     expect(BEZIER_PREPARED).toBe(6 + 2 * 65 + 64);
     expect([out[3 + 6], out[3 + 6 + 64], out[3 + 6 + 128]]).toEqual([0, 0.5, 1]);
-    // ease-in-out is smooth everywhere: every interval takes the one-step path.
+    // Flags are decided on first use; ease-in-out is smooth everywhere, so every interval takes the one-step path.
+    expect(Array.from(out.subarray(3 + 136, 3 + 200)).every((f) => f === 2)).toBe(true);
+    for (let j = 0; j < 64; j++) bezierEasePrepared(out, 3, (j + 0.5) / 64);
     expect(Array.from(out.subarray(3 + 136, 3 + 200)).every((f) => f === 1)).toBe(true);
   });
 
+  it('gives the same bits whichever intervals were used first', () => {
+    fc.assert(fc.property(curve, fc.array(unit, { minLength: 1, maxLength: 40 }), ([x1, y1, x2, y2], us) => {
+      const fresh = us.map((u) => bezierEasePrepared(prepared(x1, y1, x2, y2), 0, u));
+      const warm = prepared(x1, y1, x2, y2);
+      for (const u of [...us].reverse()) bezierEasePrepared(warm, 0, u);
+      for (let j = 0; j < 64; j++) bezierEasePrepared(warm, 0, (j + 0.25) / 64);
+      expect(us.map((u) => bezierEasePrepared(warm, 0, u))).toEqual(fresh);
+    }), { numRuns: 200 });
+  });
+
   it('certifies no interval next to a flat end of x (ease-in: x2 = 1; ease-out: x1 = 0)', () => {
-    const flags = (x1: number, y1: number, x2: number, y2: number) => Array.from(prepared(x1, y1, x2, y2).subarray(136, 200));
+    const flags = (x1: number, y1: number, x2: number, y2: number) => {
+      const c = prepared(x1, y1, x2, y2);
+      for (let j = 0; j < 64; j++) bezierEasePrepared(c, 0, (j + 0.5) / 64);
+      return Array.from(c.subarray(136, 200));
+    };
     const easeIn = flags(0.42, 0, 1, 1);
     const easeOut = flags(0, 0, 0.58, 1);
     expect(easeIn[63]).toBe(0);
@@ -179,6 +195,7 @@ describe('bezierPrepare and bezierEasePrepared', () => {
     fc.assert(fc.property(curve, fc.integer({ min: 0, max: 63 }), fc.double({ min: 0, max: 1, noNaN: true }), ([x1, y1, x2, y2], j, t) => {
       const c = prepared(x1, y1, x2, y2);
       const u = (j + t) / 64;
+      bezierEasePrepared(c, 0, (j + 0.5) / 64);
       if (c[136 + j] !== 1 || !(u > 0 && u < 1)) return;
       expect(Math.abs(bezierEasePrepared(c, 0, u) - bezierEase(c, 0, u))).toBeLessThan(1e-10);
     }), { numRuns: 5000 });
