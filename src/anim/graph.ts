@@ -66,7 +66,11 @@ export function multiplyAffine(
 
 /** Copies 16 numbers from a[ao..] to out[o..]. */
 export function copyMatrix(out: Float64Array, o: number, a: Float64Array, ao: number): void {
-  for (let i = 0; i < 16; i++) out[o + i] = a[ao + i];
+  // Unrolled: V8 runs the 16-step loop at about twice the cost (a per-frame path: holds, roots).
+  out[o] = a[ao]; out[o + 1] = a[ao + 1]; out[o + 2] = a[ao + 2]; out[o + 3] = a[ao + 3];
+  out[o + 4] = a[ao + 4]; out[o + 5] = a[ao + 5]; out[o + 6] = a[ao + 6]; out[o + 7] = a[ao + 7];
+  out[o + 8] = a[ao + 8]; out[o + 9] = a[ao + 9]; out[o + 10] = a[ao + 10]; out[o + 11] = a[ao + 11];
+  out[o + 12] = a[ao + 12]; out[o + 13] = a[ao + 13]; out[o + 14] = a[ao + 14]; out[o + 15] = a[ao + 15];
 }
 
 /** Whether 16 numbers at out[o..] equal a[ao..] exactly. */

@@ -22,6 +22,7 @@ import { M, STRIDE, packKeys, packMemo } from './keys';
 import { type Segment, runKernel } from './kernels';
 import { type Ease, HOLD_CURVE, LINEAR_CURVE, packEases, toEase } from './ease';
 import { bezierEaseAt } from '../math';
+import { copyMatrix } from './graph';
 
 /**
  * A frame held in an object. Hot loops (the engine) pass frames this way:
@@ -295,9 +296,7 @@ export class Timeline {
   /** Copies key k's matrix into out. */
   private hold(out: Float64Array, k: number): Float64Array {
     this.heldKey = k;
-    const d = this.data;
-    const o = k * STRIDE + M;
-    for (let i = 0; i < 16; i++) out[i] = d[o + i];
+    copyMatrix(out, 0, this.data, k * STRIDE + M);
     return out;
   }
 
