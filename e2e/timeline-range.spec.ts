@@ -52,6 +52,7 @@ test('dragging both handles sets the play range, one undo step each; playback st
   await dragHandle(page, 'from', await xOf(page, 10));
   await expectEnds(page, 10, 20);
   await expect(page.locator('.tl-band')).toHaveClass(/set/);
+  await expect(page.locator('.tl-range')).toHaveText('10–20 of 0–30');
   await page.keyboard.press(']'); // at 20: wraps to the range's start
   await expect(frame(page)).toHaveText('10');
   // playback under the paused clock: every frame shown lies in 10..20, and both ends come round
@@ -71,6 +72,7 @@ test('dragging both handles sets the play range, one undo step each; playback st
   await page.keyboard.press('Control+z');
   await expectEnds(page, 0, 30);
   await expect(page.locator('.tl-band')).not.toHaveClass(/set/);
+  await expect(page.locator('.tl-range')).toHaveText('0–30');
   await page.keyboard.press('Control+Shift+z');
   await expectEnds(page, 0, 20);
 });

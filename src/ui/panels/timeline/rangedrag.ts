@@ -22,6 +22,8 @@ export interface RangeStrip {
   readonly callbacks: { readonly store: SessionStore };
   /** The frame under a client x. */
   frameAtX(clientX: number): number;
+  /** Shows the stored play range in the strip's label (null: none). */
+  showPlayRange(range: readonly [number, number] | null): void;
 }
 
 /** Puts the play range's band and handles on the strip's track and keeps them in step with the store. */
@@ -41,6 +43,7 @@ export function attachRange(strip: RangeStrip): void {
     const f = readPlayback(s.scene);
     band.classList.toggle('set', f.playRange !== null);
     place(f, f.playRange ?? [f.start, f.end]);
+    strip.showPlayRange(f.playRange);
   };
   store.changed.subscribe(show);
   show();

@@ -38,6 +38,7 @@ export class TimelineStrip {
   private readonly cursor: HTMLElement;
   private readonly cursorLabel: HTMLElement;
   private readonly rangeLabel: HTMLElement;
+  private playRange: [number, number] | null = null;
   private start = 0;
   private end = 0;
   private frame = 0;
@@ -74,11 +75,26 @@ export class TimelineStrip {
     this.end = end;
     this.track.setAttribute('aria-valuemin', String(start));
     this.track.setAttribute('aria-valuemax', String(end));
-    this.rangeLabel.textContent = `${start}–${end}`;
+    this.labelRange();
     this.tickWidth = -1;
     this.layoutTicks();
     this.placeMarkers();
     this.setFrame(this.frame, true);
+  }
+
+  /** Shows the play range (null: the whole timeline plays) in the range label (rangedrag.ts calls this). */
+  showPlayRange(range: readonly [number, number] | null): void {
+    if (range?.[0] === this.playRange?.[0] && range?.[1] === this.playRange?.[1]) return;
+    this.playRange = range ? [range[0], range[1]] : null;
+    this.labelRange();
+  }
+
+  /** The label: the frame range, or the play range "of" it. */
+  private labelRange(): void {
+    const whole = `${this.start}–${this.end}`;
+    const r = this.playRange;
+    this.rangeLabel.textContent = r ? `${r[0]}–${r[1]} of ${whole}` : whole;
+    this.rangeLabel.title = r ? `Plays frames ${r[0]}–${r[1]} of ${whole}` : `Frames ${whole}`;
   }
 
   /** Moves the cursor to `frame`. */
