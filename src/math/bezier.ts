@@ -169,10 +169,10 @@ export function bezierPrepare<T extends { [i: number]: number }>(out: T, o: numb
   return out;
 }
 
-/** Decides the flag of interval j of the prepared curve at c[o..] (bezierPrepare leaves it UNCHECKED). */
-function certify(c: { [i: number]: number }, o: number, j: number): void {
+/** Decides and returns the flag of interval j of the prepared curve at c[o..] (bezierPrepare leaves it UNCHECKED). */
+function certify(c: { [i: number]: number }, o: number, j: number): number {
   c[o + FLAGS + j] = CERTIFIED;
-  c[o + FLAGS + j] = certified(c, o, j) ? CERTIFIED : REFUSED;
+  return (c[o + FLAGS + j] = certified(c, o, j) ? CERTIFIED : REFUSED);
 }
 
 /**
@@ -227,8 +227,9 @@ export function bezierEaseAt(ref: { t: number }, c: ArrayLike<number>, o: number
   const t2 = t * t, t3 = t2 * t;
   const s = (2 * t3 - 3 * t2 + 1) * lo + (t3 - 2 * t2 + t) * m0 + (3 * t2 - 2 * t3) * hi + (t3 - t2) * m1;
   const ay = c[o + 3], by = c[o + 4], cy = c[o + 5];
-  if (c[o + FLAGS + j] === UNCHECKED) certify(c as { [i: number]: number }, o, j);
-  if (c[o + FLAGS + j] === CERTIFIED) {
+  let flag = c[o + FLAGS + j];
+  if (flag === UNCHECKED) flag = certify(c as { [i: number]: number }, o, j);
+  if (flag === CERTIFIED) {
     // Certified: one Newton step d = -(x(s) - u)·ds/du, the slope from the
     // Hermite for 1 / x'(s), and y(s + d) to first order, y(s) + y'(s)·d
     // (d is below ~1e-6 here, so the rest is below the certified 1e-12).
