@@ -8,7 +8,8 @@
 // "false"; a parent index that is out of range or forms a cycle puts the
 // object at the root rather than losing it; selecting scrolls its row into view.
 // Cost: setObjects is O(n) in arrays (tree order) plus the rows in view;
-// setSelected, scrolling and refreshes touch only the rows in view.
+// setSelected, scrolling and refreshes touch only the rows in view, and in
+// them only the attributes and texts whose value changed.
 import { el } from '../widgets/dom';
 import { VirtualList } from '../widgets/virtuallist';
 
@@ -42,6 +43,8 @@ export class Outliner {
   private position: Int32Array = new Int32Array(0);
   private parents: Uint8Array = new Uint8Array(0);
   private selected = -1;
+  /** What each pooled row shows now (its text nodes and the values last written). */
+  private readonly rowState = new WeakMap<HTMLElement, RowState>();
 
   constructor(private readonly callbacks: OutlinerCallbacks) {
     this.list = new VirtualList({
@@ -101,27 +104,44 @@ export class Outliner {
   }
 
   private createRow(): HTMLElement {
-    const li = el('li', { testid: 'object-item', attrs: { role: 'treeitem', tabindex: '-1' } }, [
-      el('div', { class: 'row' }, [el('span', { class: 'name' }), el('span', { class: 'hint' })]),
-    ]);
+    const name = document.createTextNode(''), hint = document.createTextNode('');
+    const row = el('div', { class: 'row' }, [el('span', { class: 'name' }, [name]), el('span', { class: 'hint' }, [hint])]);
+    const li = el('li', { testid: 'object-item', attrs: { role: 'treeitem', tabindex: '-1' } }, [row]);
+    this.rowState.set(li, { row, name, hint, index: -1, depth: -1, selected: false, expanded: false });
     return li;
   }
 
+  /** Fills a row, writing only what differs from what it shows (a refresh of an unchanged row touches nothing). */
   private renderRow(li: HTMLElement, k: number): void {
     const i = this.order[k];
     const item = this.items[i];
-    const row = li.firstElementChild as HTMLElement;
-    const [name, hint] = row.children as unknown as [HTMLElement, HTMLElement];
-    name.textContent = item.name;
-    hint.textContent = item.hint ?? '';
-    row.style.paddingLeft = `${6 + 14 * this.depth[i]}px`;
-    li.dataset.name = item.name;
-    li.dataset.index = String(i);
-    li.setAttribute('aria-level', String(this.depth[i] + 1));
-    li.setAttribute('aria-selected', i === this.selected ? 'true' : 'false');
-    li.tabIndex = i === this.selected ? 0 : -1;
-    if (this.parents[i]) li.setAttribute('aria-expanded', 'true');
-    else li.removeAttribute('aria-expanded');
+    const r = this.rowState.get(li)!;
+    const hint = item.hint ?? '';
+    if (r.index !== i || r.name.data !== item.name) {
+      r.name.data = item.name;
+      li.dataset.name = item.name;
+    }
+    if (r.hint.data !== hint) r.hint.data = hint;
+    if (r.index !== i) {
+      r.index = i;
+      li.dataset.index = String(i);
+    }
+    const depth = this.depth[i], selected = i === this.selected, expanded = this.parents[i] === 1;
+    if (r.depth !== depth) {
+      r.depth = depth;
+      r.row.style.paddingLeft = `${6 + 14 * depth}px`;
+      li.setAttribute('aria-level', String(depth + 1));
+    }
+    if (r.selected !== selected || !li.hasAttribute('aria-selected')) {
+      r.selected = selected;
+      li.setAttribute('aria-selected', selected ? 'true' : 'false');
+      li.tabIndex = selected ? 0 : -1;
+    }
+    if (r.expanded !== expanded) {
+      r.expanded = expanded;
+      if (expanded) li.setAttribute('aria-expanded', 'true');
+      else li.removeAttribute('aria-expanded');
+    }
   }
 
   private pick(target: EventTarget | null): void {
@@ -135,6 +155,17 @@ export class Outliner {
     e.stopPropagation();
     this.pick(e.target);
   }
+}
+
+/** A pooled row's parts and the values it shows. */
+interface RowState {
+  readonly row: HTMLElement;
+  readonly name: Text;
+  readonly hint: Text;
+  index: number;
+  depth: number;
+  selected: boolean;
+  expanded: boolean;
 }
 
 /** The tree in display order: parents first, each followed by its children (depth-first, index order). */

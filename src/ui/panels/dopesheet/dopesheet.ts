@@ -3,13 +3,18 @@
 // scrubs, zoom (Ctrl+wheel) and pan (Shift+wheel or a horizontal wheel) in
 // time, the key selection (panel state, never history) and the gestures of
 // gestures.ts. It docks below the viewport, which stays usable.
-// Invariants: only the rows in view and, in them, the keys inside the
-// visible frame span are DOM elements (each `[data-testid=dopesheet-key]`
-// with data-name, data-frame, aria-selected), so 10,000 keys cost what the
-// few hundred in view cost; rendering happens at most once per animation
+// Invariants: only the rows in view (a VirtualList: pooled rows, DOM order
+// = outliner order) and, in them, the keys inside the visible frame span are
+// DOM elements (each `[data-testid=dopesheet-key]` with data-name,
+// data-frame, aria-selected), so 10,000 keys cost what the few hundred in
+// view cost; rows and keys are reused and only attributes whose value
+// changed are written (a selection or frame change restyles the keys it
+// changes, nothing else; tooltips are written on pointer-over); rendering happens at most once per animation
 // frame (render requests coalesce); names reach the DOM as text only.
-// Cost: a render is O(rows in view x log keys + keys in view).
+// Cost: a render is O(rows in view x log keys + keys in view) in script and
+// O(what changed) in the DOM.
 import { el } from '../../widgets/dom';
+import { VirtualList } from '../../widgets/virtuallist';
 import { tickFrames, tickSteps } from '../../widgets/ticks';
 import { boxSelect, lowerBound, type KeySelection } from '../../session/keyops';
 import { Emitter } from '../../session/signal';
@@ -52,7 +57,14 @@ export class DopeSheet {
   private readonly scroller: HTMLElement;
   private readonly content: HTMLElement;
   private readonly box: HTMLElement;
-  private readonly rowEls = new Map<number, HTMLElement>();
+  private readonly list: VirtualList;
+  private readonly rowState = new WeakMap<HTMLElement, RowState>();
+  /** The frame span whose keys the rows show (set by render). */
+  private f0 = 0;
+  private f1 = -1;
+  /** The rows the list holds (set on the next render while closed), and the scroller's width (-1: unmeasured). */
+  private listed = -1;
+  private width = -1;
   private readonly gestures: DopeSheetGestures;
   private order: number[] = [];
   private sel = new Map<number, Set<number>>();
@@ -82,8 +94,11 @@ export class DopeSheet {
     this.ruler = el('div', { class: 'ds-ruler', attrs: { role: 'slider', 'aria-label': 'Dope sheet frame: drag to scrub' } }, [this.ticks, this.band]);
     this.box = el('div', { class: 'ds-box' });
     this.box.hidden = true;
-    this.content = el('div', { class: 'ds-content' });
-    this.scroller = el('div', { class: 'ds-scroll' }, [this.content]);
+    this.list = new VirtualList({ rowHeight: ROW_PX, overscan: 1, create: () => this.createRow(), render: (row, r) => this.renderRow(row, r) });
+    this.content = this.list.body;
+    this.content.classList.add('ds-content');
+    this.scroller = this.list.element;
+    this.scroller.classList.add('ds-scroll');
     const grid = el('div', { class: 'ds-grid' }, [el('div', { class: 'ds-corner', text: 'Objects' }), this.ruler, this.scroller, this.cursor, this.box]);
     this.element = el('section', { class: 'dopesheet', testid: 'dopesheet', attrs: { 'aria-label': 'Dope sheet' } }, [
       el('header', { class: 'ds-bar' }, [el('h2', { text: 'Dope sheet' }), this.playbar.element]),
@@ -99,7 +114,10 @@ export class DopeSheet {
       commit: (range) => this.editRange(range),
     });
     this.listen();
-    new ResizeObserver(() => this.invalidate()).observe(this.scroller);
+    new ResizeObserver(([e]) => {
+      this.width = e.contentRect.width;
+      this.invalidate();
+    }).observe(this.scroller);
   }
 
   get open(): boolean {
@@ -144,9 +162,7 @@ export class DopeSheet {
   /** A new scene: the rows (outliner order), a fresh selection and fit. */
   setObjects(parents: readonly number[]): void {
     this.order = outlinerOrder(parents);
-    for (const row of this.rowEls.values()) row.remove();
-    this.rowEls.clear();
-    this.content.style.height = `${this.order.length * ROW_PX}px`;
+    this.listed = -1; // the rows follow on the next render (none while closed)
     this.fitted = false;
     this.setSelection(new Map());
   }
@@ -171,49 +187,63 @@ export class DopeSheet {
     this.band.classList.toggle('set', p.playRange !== null);
     this.cursor.style.left = `${NAMES_PX + this.x(Math.round(s.engine.frame))}px`;
     this.playbar.show(p);
-    const top = Math.floor(this.scroller.scrollTop / ROW_PX);
-    const bottom = Math.min(this.order.length, Math.ceil((this.scroller.scrollTop + this.scroller.clientHeight) / ROW_PX) + 1);
-    const keep = new Set<number>();
-    for (let r = top; r < bottom; r++) {
-      const i = this.order[r];
-      keep.add(i);
-      this.renderRow(i, r, Math.floor(this.first) - 1, Math.ceil(last) + 1);
-    }
-    for (const [i, row] of this.rowEls) {
-      if (!keep.has(i)) {
-        row.remove();
-        this.rowEls.delete(i);
-      }
-    }
+    this.f0 = Math.floor(this.first) - 1;
+    this.f1 = Math.ceil(last) + 1;
+    if (this.listed !== this.order.length) {
+      this.listed = this.order.length;
+      this.list.setCount(this.listed);
+    } else this.list.refresh();
     this.shown = true;
   }
 
-  private renderRow(i: number, r: number, f0: number, f1: number): void {
-    const s = this.host.store.session!;
-    let row = this.rowEls.get(i);
-    if (!row) {
-      const name = s.engine.nameOf(i);
-      row = el('div', { class: 'ds-row', testid: 'dopesheet-row', attrs: { 'data-name': name, 'data-index': String(i) } }, [
-        el('div', { class: 'ds-name', text: name, attrs: { title: name } }),
-        el('div', { class: 'ds-track' }),
-      ]);
-      this.rowEls.set(i, row);
-      this.content.appendChild(row);
+  private createRow(): HTMLElement {
+    const name = document.createTextNode('');
+    const label = el('div', { class: 'ds-name' }, [name]);
+    const track = el('div', { class: 'ds-track' });
+    const row = el('div', { class: 'ds-row', testid: 'dopesheet-row' }, [label, track]);
+    this.rowState.set(row, { name, track, object: -1 });
+    return row;
+  }
+
+  /** Shows display row `r` in a pooled row element, writing only what differs from what it shows. */
+  private renderRow(row: HTMLElement, r: number): void {
+    const s = this.host.store.session;
+    if (!s || !this.open || this.f1 < this.f0) return; // the next render (on open) refreshes every row
+    const st = this.rowState.get(row)!;
+    const i = this.order[r];
+    const name = s.engine.nameOf(i);
+    if (st.object !== i || st.name.data !== name) {
+      st.object = i;
+      st.name.data = name;
+      row.dataset.name = name;
+      row.dataset.index = String(i);
     }
-    row.style.top = `${r * ROW_PX}px`;
     row.classList.toggle('object-selected', this.host.store.selected === i);
-    const name = row.dataset.name!;
     const frames = s.engine.timelineOf(i).frames();
     const chosen = this.sel.get(i);
-    const keys: HTMLElement[] = [];
-    for (let k = lowerBound(frames, f0); k < frames.length && frames[k] <= f1; k++) {
-      const f = frames[k];
-      const on = chosen?.has(f) ?? false;
-      const key = el('div', { class: on ? 'ds-key selected' : 'ds-key', testid: 'dopesheet-key', attrs: { 'data-name': name, 'data-frame': String(f), 'aria-selected': String(on), title: `${name}: key at ${f}` } });
-      key.style.left = `${this.x(f)}px`;
-      keys.push(key);
+    const keys = st.track.children;
+    let n = 0;
+    for (let k = lowerBound(frames, this.f0); k < frames.length && frames[k] <= this.f1; k++, n++) {
+      const key = (keys[n] as HTMLElement | undefined) ?? st.track.appendChild(el('div', { class: 'ds-key', testid: 'dopesheet-key' }));
+      this.writeKey(key, name, frames[k], chosen?.has(frames[k]) ?? false);
     }
-    row.lastElementChild!.replaceChildren(...keys);
+    while (keys.length > n) keys[keys.length - 1].remove();
+  }
+
+  /** Points a key element at (name, frame), writing only the attributes that change. */
+  private writeKey(key: HTMLElement, name: string, f: number, on: boolean): void {
+    const frame = String(f);
+    if (key.dataset.name !== name || key.dataset.frame !== frame) {
+      key.dataset.name = name;
+      key.dataset.frame = frame;
+    }
+    const left = `${this.x(f)}px`;
+    if (key.style.left !== left) key.style.left = left;
+    const selected = String(on);
+    if (key.getAttribute('aria-selected') !== selected) {
+      key.setAttribute('aria-selected', selected);
+      key.classList.toggle('selected', on);
+    }
   }
 
   private renderTicks(width: number, last: number): void {
@@ -243,8 +273,10 @@ export class DopeSheet {
     this.tickKey = '';
   }
 
+  /** The keys' width: the scroller's, as its ResizeObserver last reported (measured once before that). */
   private trackWidth(): number {
-    return this.scroller.clientWidth - NAMES_PX;
+    if (this.width <= 0) this.width = this.scroller.clientWidth;
+    return this.width - NAMES_PX;
   }
 
   private x(frame: number): number {
@@ -322,6 +354,7 @@ export class DopeSheet {
       this.gestures.down(e, hit);
     });
     c.addEventListener('pointermove', (e) => this.gestures.move(e));
+    c.addEventListener('pointerover', (e) => tooltip(e.target as HTMLElement));
     c.addEventListener('pointerup', (e) => this.gestures.up(e));
     c.addEventListener('pointercancel', () => this.gestures.cancel());
     window.addEventListener('blur', () => this.gestures.cancel());
@@ -332,7 +365,6 @@ export class DopeSheet {
         this.gestures.cancel();
       }
     }, true);
-    this.scroller.addEventListener('scroll', () => this.invalidate());
     this.element.querySelector('.ds-grid')!.addEventListener('wheel', (e) => this.wheel(e as WheelEvent), { passive: false });
   }
 
@@ -373,4 +405,24 @@ function cycles(parents: readonly number[], i: number): boolean {
   let steps = 0;
   for (let j = parents[i]; j >= 0 && j < parents.length; j = parents[j]) if (j === i || ++steps > parents.length) return true;
   return false;
+}
+
+/**
+ * Names a key or a row's label in its tooltip when the pointer comes over it:
+ * writing `title` restyles the element (the browser's own style sheet matches
+ * on it), so rows and keys get it on demand, not on every render.
+ */
+function tooltip(target: HTMLElement): void {
+  const row = target.closest<HTMLElement>('.ds-row');
+  const name = row?.dataset.name;
+  if (name === undefined) return;
+  const text = target.classList.contains('ds-key') ? `${name}: key at ${target.dataset.frame}` : target.classList.contains('ds-name') ? name : null;
+  if (text !== null && target.title !== text) target.title = text;
+}
+
+/** A pooled row's parts and the object it shows (-1: none yet). */
+interface RowState {
+  readonly name: Text;
+  readonly track: HTMLElement;
+  object: number;
 }

@@ -26,6 +26,10 @@ export class InspectorFields {
   readonly body: HTMLElement;
   private readonly title: HTMLElement;
   private readonly facts: HTMLElement;
+  /** The dd of Mesh, Material and Parent, rewritten in place. */
+  private readonly factValues: readonly HTMLElement[];
+  /** The scene mode the select's first option names ('' before the first show). */
+  private sceneMode = '';
   private readonly keyState: HTMLElement;
   private readonly modeSelect: HTMLSelectElement;
   private readonly inputs = new Map<string, HTMLInputElement>();
@@ -41,7 +45,8 @@ export class InspectorFields {
 
   constructor(private readonly callbacks: InspectorCallbacks) {
     this.title = el('h3', { class: 'object-name' });
-    this.facts = el('dl', { class: 'facts' });
+    this.factValues = [el('dd'), el('dd'), el('dd')];
+    this.facts = el('dl', { class: 'facts' }, ['Mesh', 'Material', 'Parent'].flatMap((term, k) => [el('dt', { text: term }), this.factValues[k]]));
     this.keyState = el('p', { class: 'key-state', testid: 'key-state' });
     this.modeSelect = el('select', { attrs: { 'aria-label': 'Object interpolation' }, testid: 'object-interpolation' });
     this.modeSelect.addEventListener('change', () => {
@@ -68,12 +73,17 @@ export class InspectorFields {
   /** Shows an object's facts (its matrix follows with setMatrix). */
   show(info: InspectorInfo): void {
     this.hasMatrix = false;
-    this.title.textContent = info.name;
-    this.facts.replaceChildren(
-      ...fact('Mesh', info.mesh), ...fact('Material', info.material), ...fact('Parent', info.parent),
-    );
-    setOptions(this.modeSelect, [['', `scene (${info.sceneMode})`], ...MODES.map((m) => [m, m] as const)]);
-    this.modeSelect.value = info.mode ?? '';
+    // Rewrite only what differs: a selection change then restyles a few text nodes, not the panel.
+    setText(this.title, info.name);
+    setText(this.factValues[0], info.mesh);
+    setText(this.factValues[1], info.material);
+    setText(this.factValues[2], info.parent);
+    if (this.sceneMode !== info.sceneMode) {
+      this.sceneMode = info.sceneMode;
+      setOptions(this.modeSelect, [['', `scene (${info.sceneMode})`], ...MODES.map((m) => [m, m] as const)]);
+    }
+    const mode = info.mode ?? '';
+    if (this.modeSelect.value !== mode) this.modeSelect.value = mode;
   }
 
   /** Shows whether the current frame holds a key, how many there are, and whether the pose is unkeyed. */
@@ -191,8 +201,9 @@ export class InspectorFields {
   }
 }
 
-function fact(term: string, value: string): HTMLElement[] {
-  return [el('dt', { text: term }), el('dd', { text: value })];
+/** Sets an element's text only when it differs (an equal write would still dirty its layout). */
+function setText(e: HTMLElement, text: string): void {
+  if (e.textContent !== text) e.textContent = text;
 }
 
 function sameMatrix(a: ArrayLike<number>, b: ArrayLike<number>): boolean {

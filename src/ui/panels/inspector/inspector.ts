@@ -4,7 +4,8 @@
 // the first selection, whichever comes first, and then take every call.
 // Invariants: until the fields arrive, the latest show / setKeyState /
 // setMatrix are remembered and replayed once, so nothing a caller said is
-// lost; after that the shell only forwards.
+// lost; after that the shell only forwards. With no selection the fields are
+// vacant (invisible, inert, no height) but keep their style and layout.
 // Cost: one dynamic import and the fields' DOM (~200 ms CPU on a slow
 // machine), at idle when preloaded; O(1) per call.
 import { el } from '../../widgets/dom';
@@ -36,7 +37,7 @@ export class Inspector {
     this.info = info;
     this.empty.hidden = info !== null;
     if (this.fields) {
-      this.fields.body.hidden = info === null;
+      vacate(this.fields.body, info === null);
       if (info) this.fields.show(info);
     } else if (info) this.load();
   }
@@ -67,11 +68,21 @@ export class Inspector {
     void import('./fields').then(({ InspectorFields }) => {
       const f = new InspectorFields(this.callbacks);
       this.element.append(f.body);
-      f.body.hidden = this.info === null;
+      vacate(f.body, this.info === null);
       if (this.info) f.show(this.info);
       if (this.keyState) f.setKeyState(...this.keyState);
       if (this.hasMatrix) f.setMatrix(this.matrix);
       this.fields = f;
     });
   }
+}
+
+/**
+ * Hides the fields without dropping their layout (`.vacant`: invisible, no
+ * height, still styled and laid out), so the first selection after the idle
+ * preload only reveals them instead of styling and laying out ~150 elements.
+ */
+function vacate(body: HTMLElement, vacant: boolean): void {
+  body.classList.toggle('vacant', vacant);
+  body.inert = vacant;
 }

@@ -10,7 +10,8 @@
 // (`data-testid=keyframe-marker`, `data-frame`); scrubbing reports integer
 // frames clamped to the range; hidden means `visibility: hidden` after the fade.
 // Cost: ticks rebuilt on range / width change (<= ~200 elements); markers
-// rebuilt only when the key list changes; setFrame touches two styles.
+// rewritten only when the key list changes, and then only the markers whose
+// frame differs; setFrame touches two styles.
 import type { SessionStore } from '../../session/store';
 import { el } from '../../widgets/dom';
 import { clampFrame } from '../../session/playback';
@@ -118,16 +119,23 @@ export class TimelineStrip {
     return span <= 0 ? 0 : ((frame - this.start) / span) * 100;
   }
 
+  /** One marker per key, reusing the elements already there and writing only what differs (a selection whose keys sit at the same frames touches nothing). */
   private placeMarkers(): void {
-    this.markers.replaceChildren(
-      ...this.keyFrames.map((f) => {
-        const m = el('div', { class: 'tl-marker', testid: 'keyframe-marker', attrs: { 'data-frame': String(f), title: `key at frame ${f}` } });
-        m.style.left = `${this.percent(f)}%`;
-        m.classList.toggle('current', f === this.frame);
-        m.classList.toggle('selected', this.selectedKeys.has(f));
-        return m;
-      }),
-    );
+    const list = this.markers.children;
+    while (list.length > this.keyFrames.length) list[list.length - 1].remove();
+    while (list.length < this.keyFrames.length) this.markers.append(el('div', { class: 'tl-marker', testid: 'keyframe-marker' }));
+    this.keyFrames.forEach((f, k) => {
+      const m = list[k] as HTMLElement;
+      const frame = String(f);
+      if (m.dataset.frame !== frame) {
+        m.dataset.frame = frame;
+        m.title = `key at frame ${f}`;
+      }
+      const left = `${this.percent(f)}%`;
+      if (m.style.left !== left) m.style.left = left;
+      m.classList.toggle('current', f === this.frame);
+      m.classList.toggle('selected', this.selectedKeys.has(f));
+    });
   }
 
   private layoutTicks(): void {
