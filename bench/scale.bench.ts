@@ -16,7 +16,12 @@
 //   outliner: main-thread CPU from the input to two frames later and its
 //   longest task; of it, the input handlers' own CPU (EventDispatch), the
 //   costliest frame callback and style + layout + paint, apart; and wall time
-//   (handler plus next frame callback, longest long task).
+//   (handler plus next frame callback, longest long task);
+// - the dope sheet at the same scale (opened by its toggle): a click on a
+//   row's key and a wheel scroll of its rows, split the same way; beside the
+//   sums above, style + layout + paint counted once (the trace nests Paint
+//   in Paint, and a forced layout inside a handler or frame callback is
+//   already theirs), so handler + frame + that is the interaction's whole CPU.
 // Invariants: the scene is generated here (no file is read from public/ or
 // outside the repository); both pages load the same file; never a pass/fail test.
 // Cost: two vite builds, one preview server, ~2-4 minutes of Chromium.
@@ -234,6 +239,8 @@ interface TraceCpu {
   longestFrameUs: number;
   /** Style, layout and paint (UpdateLayoutTree, Layout, PrePaint, Paint, Layerize), µs. */
   renderUs: number;
+  /** Style, layout and paint not nested in another counted event (render, EventDispatch, FireAnimationFrame), µs. */
+  renderOuterUs: number;
 }
 
 const RENDER_EVENTS = new Set(['UpdateLayoutTree', 'Layout', 'PrePaint', 'Paint', 'Layerize']);
@@ -249,7 +256,8 @@ function traceCpu(json: string): TraceCpu {
     if (e.ph === 'X' && isTask(e) && mains.has(key)) perThread.set(key, (perThread.get(key) ?? 0) + cpu(e));
   }
   const thread = [...perThread].sort((a, b) => b[1] - a[1])[0]?.[0] ?? '';
-  const out: TraceCpu = { frames: 0, frameUs: 0, taskUs: 0, longestTaskUs: 0, inputUs: 0, longestFrameUs: 0, renderUs: 0 };
+  const out: TraceCpu = { frames: 0, frameUs: 0, taskUs: 0, longestTaskUs: 0, inputUs: 0, longestFrameUs: 0, renderUs: 0, renderOuterUs: 0 };
+  out.renderOuterUs = outerRenderUs(all.filter((e) => e.ph === 'X' && `${e.pid}:${e.tid}` === thread) as TimedEvent[], cpu);
   for (const e of all) {
     if (e.ph !== 'X' || `${e.pid}:${e.tid}` !== thread) continue;
     if (e.name === 'FireAnimationFrame') {
@@ -264,6 +272,24 @@ function traceCpu(json: string): TraceCpu {
     }
   }
   return out;
+}
+
+interface TimedEvent extends TraceEvent {
+  ts: number;
+}
+
+/** Thread time of the render events that no other render, input-dispatch or frame-callback event encloses (nesting by wall-clock span). */
+function outerRenderUs(events: TimedEvent[], cpu: (e: TraceEvent) => number): number {
+  const counted = events.filter((e) => RENDER_EVENTS.has(e.name) || e.name === 'EventDispatch' || e.name === 'FireAnimationFrame')
+    .sort((a, b) => a.ts - b.ts || (b.dur ?? 0) - (a.dur ?? 0));
+  let openUntil = -Infinity, us = 0;
+  for (const e of counted) {
+    const end = e.ts + (e.dur ?? 0);
+    if (e.ts < openUntil) continue; // inside an enclosing counted event
+    openUntil = end;
+    if (RENDER_EVENTS.has(e.name)) us += cpu(e);
+  }
+  return us;
 }
 
 const TRACE_CATEGORIES = ['devtools.timeline', 'disabled-by-default-devtools.timeline', 'toplevel'];
@@ -304,6 +330,8 @@ interface Interaction {
   handlerCpuMs?: number;
   frameCpuMs?: number;
   renderCpuMs?: number;
+  /** Style + layout + paint counted once (outside handlers and frame callbacks, Paint not doubled). */
+  renderOuterCpuMs?: number;
 }
 
 /**
@@ -332,6 +360,7 @@ async function interaction(browser: Browser, page: Page, type: string, act: () =
   return {
     ...r, cpuMs: trace.taskUs / 1000, longestTaskCpuMs: trace.longestTaskUs / 1000,
     handlerCpuMs: trace.inputUs / 1000, frameCpuMs: trace.longestFrameUs / 1000, renderCpuMs: trace.renderUs / 1000,
+    renderOuterCpuMs: trace.renderOuterUs / 1000,
   };
 }
 
@@ -364,6 +393,37 @@ async function studioInteractions(browser: Browser, o: Opened): Promise<Omit<Stu
   const undo = await interaction(browser, page, 'keydown', () => page.keyboard.press('Control+z'));
   return { key, undo, select, scroll };
 }
+
+/** Opens the dope sheet (its toggle) at full scale, then a wheel scroll of its rows and a click on a key in view. */
+async function dopeSheetInteractions(browser: Browser, page: Page): Promise<{ dsScroll: Interaction; dsKey: Interaction }> {
+  await page.getByTestId('dopesheet-toggle').click();
+  await page.getByTestId('dopesheet-key').first().waitFor({ timeout: 60_000 });
+  const raf2 = () => page.evaluate('new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)))');
+  await raf2();
+  const rows = (await page.locator('[data-testid=dopesheet] .ds-scroll').boundingBox())!;
+  await page.mouse.move(rows.x + rows.width / 2, rows.y + rows.height / 2);
+  const dsScroll = await interaction(browser, page, 'wheel', () => page.mouse.wheel(0, 20_000));
+  await raf2();
+  // A key in the middle of the rows in view, pressed at its centre by the mouse (no locator checks in the measured window).
+  const at = (await page.evaluate(`(() => {
+    const box = document.querySelector('[data-testid=dopesheet] .ds-scroll').getBoundingClientRect();
+    const keys = [...document.querySelectorAll('[data-testid=dopesheet-key]')].map((k) => k.getBoundingClientRect())
+      .filter((b) => b.top >= box.top && b.bottom <= box.bottom && b.left > box.left + 200 && b.right < box.right - 20);
+    const b = keys[Math.floor(keys.length / 2)];
+    return b ? [b.left + b.width / 2, b.top + b.height / 2] : null;
+  })()`)) as [number, number] | null;
+  if (!at) throw new Error('no dope sheet key is in view after scrolling');
+  await page.mouse.move(at[0], at[1]);
+  await raf2();
+  const dsKey = await interaction(browser, page, 'pointerdown', async () => {
+    await page.mouse.down();
+    await page.mouse.up();
+  });
+  if ((await page.locator('[data-testid=dopesheet-key][aria-selected=true]').count()) !== 1) throw new Error('the dope sheet click did not select one key');
+  return { dsScroll, dsKey };
+}
+
+const DS_LABELS = { dsKey: 'dope sheet click on a key', dsScroll: 'dope sheet wheel scroll' } as const;
 
 /** Stage results on stderr (SCALE_PROGRESS=1), so a long run shows something before its end. */
 const progress = (line: string) => process.env.SCALE_PROGRESS && console.error(`scale: ${line}`);
@@ -412,6 +472,10 @@ export async function run(): Promise<BenchReport> {
     progress(`frames ${JSON.stringify({ studioFrames, threeFrames })}`);
     const ia = await studioInteractions(browser, studio);
     progress(`interactions ${JSON.stringify(ia)}`);
+    const ds = await dopeSheetInteractions(browser, studio.page);
+    progress(`dope sheet ${JSON.stringify(ds)}`);
+    const all = { ...ia, ...ds };
+    const inAll = (x: Interaction) => (x.handlerCpuMs ?? 0) + (x.frameCpuMs ?? 0) + (x.renderOuterCpuMs ?? 0);
     const main = median(studioFrames.map((f) => f.mainMs)), threeMain = median(threeFrames.map((f) => f.mainMs));
     const cpu = median(studioFrames.map((f) => f.mainCpuMs)), threeCpu = median(threeFrames.map((f) => f.mainCpuMs));
     const taskCpu = median(studioFrames.map((f) => f.taskCpuMs)), threeTaskCpu = median(threeFrames.map((f) => f.taskCpuMs));
@@ -441,11 +505,27 @@ export async function run(): Promise<BenchReport> {
           studio: `${fmt(ia[k].handlerCpuMs)} / ${fmt(ia[k].frameCpuMs)} / ${fmt(ia[k].renderCpuMs)}`,
           'three.js': '',
         }]),
+        ...(['dsKey', 'dsScroll'] as const).flatMap((k) => [{
+          measure: `${DS_LABELS[k]}: CPU ms (longest task CPU) / wall ms (longest long task)`,
+          studio: `${fmt(ds[k].cpuMs)} (${fmt(ds[k].longestTaskCpuMs)}) / ${fmt(ds[k].ms)} (${fmt(ds[k].longestTaskMs)})`,
+          'three.js': '',
+        }, {
+          measure: `${DS_LABELS[k]}: CPU ms of the handlers / the next frame callback / style+layout+paint`,
+          studio: `${fmt(ds[k].handlerCpuMs)} / ${fmt(ds[k].frameCpuMs)} / ${fmt(ds[k].renderCpuMs)}`,
+          'three.js': '',
+        }]),
+        ...(['key', 'undo', 'select', 'scroll', 'dsKey', 'dsScroll'] as const).map((k) => ({
+          measure: `${k in DS_LABELS ? DS_LABELS[k as keyof typeof DS_LABELS] : LABELS[k as keyof typeof LABELS]}: in all, handlers + frame callback + style+layout+paint counted once (ms)`,
+          studio: `${fmt(inAll(all[k]))} (${fmt(all[k].handlerCpuMs)} + ${fmt(all[k].frameCpuMs)} + ${fmt(all[k].renderOuterCpuMs)})`,
+          'three.js': '',
+        })),
       ],
       notes: [
         `frame callback CPU ratio three.js / studio = ${(threeCpu / cpu).toFixed(2)} (goal >= 3; medians of ${ROUNDS} interleaved rounds of ${FRAMES} frames, GC before each; per round ${ratios.map((r) => r.toFixed(2)).join(', ')})`,
         'thread CPU: trace events\' thread time on the page\'s main thread (FireAnimationFrame, RunTask), so a loaded machine that deschedules the page does not inflate it; GL calls are queued to the GPU process, not waited for',
         'goals: open <= 3000 ms with no long task over 200 ms; frame callback <= 8 ms; n, undo, select, scroll <= 16 ms and no long task',
+        'dope sheet: opened by its toggle after the interactions above; its key click is a mouse press at the key\'s centre (no locator checks in the window); goal <= 16 ms in all and no long task, like the outliner\'s',
+        '"in all" counts each style / layout / paint event once: the sums in the rows above also count the trace\'s nested Paint events and the layouts forced inside handlers and frame callbacks',
       ],
       json: {
         scale: {
@@ -457,6 +537,9 @@ export async function run(): Promise<BenchReport> {
           keyHandlerMs: ia.key.handlerCpuMs, undoHandlerMs: ia.undo.handlerCpuMs, selectHandlerMs: ia.select.handlerCpuMs, scrollHandlerMs: ia.scroll.handlerCpuMs,
           selectFrameMs: ia.select.frameCpuMs, scrollFrameMs: ia.scroll.frameCpuMs,
           keyWallMs: ia.key.ms,
+          dsKeyMs: ds.dsKey.cpuMs, dsScrollMs: ds.dsScroll.cpuMs,
+          keyInAllMs: inAll(ia.key), undoInAllMs: inAll(ia.undo), selectInAllMs: inAll(ia.select), scrollInAllMs: inAll(ia.scroll),
+          dsKeyInAllMs: inAll(ds.dsKey), dsScrollInAllMs: inAll(ds.dsScroll),
         },
       },
     };
