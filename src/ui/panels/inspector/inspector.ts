@@ -5,7 +5,7 @@
 // Invariants: until the fields arrive, the latest show / setKeyState /
 // setMatrix are remembered and replayed once, so nothing a caller said is
 // lost; after that the shell only forwards. With no selection the fields are
-// vacant (invisible, inert, no height) but keep their style and layout.
+// vacant (invisible, unfocusable, no height) but keep their style and layout.
 // Cost: one dynamic import and the fields' DOM (~200 ms CPU on a slow
 // machine), at idle when preloaded; O(1) per call.
 import { el } from '../../widgets/dom';
@@ -83,6 +83,5 @@ export class Inspector {
  * preload only reveals them instead of styling and laying out ~150 elements.
  */
 function vacate(body: HTMLElement, vacant: boolean): void {
-  body.classList.toggle('vacant', vacant);
-  body.inert = vacant;
+  body.classList.toggle('vacant', vacant); // visibility: hidden also keeps the fields from focus and the pointer
 }
