@@ -356,7 +356,9 @@ async function interaction(browser: Browser, page: Page, type: string, act: () =
     const tasks = b.longtasks.filter(([t, d]) => t + d >= ia.t0);
     done({ ms: (end - ia.t0) + (next ? next[1] : 0), longestTaskMs: Math.max(0, ...tasks.map(([, d]) => d)) });
   })))`)) as Interaction;
-  const trace = traceCpu((await browser.stopTracing()).toString('utf8'));
+  const txt = (await browser.stopTracing()).toString('utf8');
+  if (process.env.TMP_TRACE) (await import('node:fs')).writeFileSync(`${process.env.TMP_TRACE}-${type}-${Date.now()}.json`, txt);
+  const trace = traceCpu(txt);
   return {
     ...r, cpuMs: trace.taskUs / 1000, longestTaskCpuMs: trace.longestTaskUs / 1000,
     handlerCpuMs: trace.inputUs / 1000, frameCpuMs: trace.longestFrameUs / 1000, renderCpuMs: trace.renderUs / 1000,
@@ -394,6 +396,28 @@ async function studioInteractions(browser: Browser, o: Opened): Promise<Omit<Stu
   return { key, undo, select, scroll };
 }
 
+/**
+ * A second selection in the outliner by a bare mouse press: the mouse is moved
+ * over another row in view first (hover and Playwright's checks stay outside
+ * the measured window), then pressed and released.
+ */
+async function outlinerPress(browser: Browser, page: Page): Promise<Interaction> {
+  const at = (await page.evaluate(`(() => {
+    const r = document.querySelector('[data-testid=outliner] .tree-scroll').getBoundingClientRect();
+    const rows = [...document.querySelectorAll('[data-testid=object-item][aria-selected=false]')].map((e) => e.getBoundingClientRect())
+      .filter((b) => b.top >= r.top && b.bottom <= r.bottom && b.height > 0);
+    const b = rows[Math.floor(rows.length / 2)];
+    return b ? [b.left + b.width / 2, b.top + b.height / 2] : null;
+  })()`)) as [number, number] | null;
+  if (!at) throw new Error('no unselected outliner row is in view');
+  await page.mouse.move(at[0], at[1]);
+  await page.evaluate('new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)))');
+  return interaction(browser, page, 'click', async () => {
+    await page.mouse.down();
+    await page.mouse.up();
+  });
+}
+
 /** Opens the dope sheet (its toggle) at full scale, then a wheel scroll of its rows and a click on a key in view. */
 async function dopeSheetInteractions(browser: Browser, page: Page): Promise<{ dsScroll: Interaction; dsKey: Interaction }> {
   await page.getByTestId('dopesheet-toggle').click();
@@ -423,7 +447,7 @@ async function dopeSheetInteractions(browser: Browser, page: Page): Promise<{ ds
   return { dsScroll, dsKey };
 }
 
-const DS_LABELS = { dsKey: 'dope sheet click on a key', dsScroll: 'dope sheet wheel scroll' } as const;
+const DS_LABELS = { dsKey: 'dope sheet click on a key', dsScroll: 'dope sheet wheel scroll', press: 'outliner press on another row (mouse already over it)' } as const;
 
 /** Stage results on stderr (SCALE_PROGRESS=1), so a long run shows something before its end. */
 const progress = (line: string) => process.env.SCALE_PROGRESS && console.error(`scale: ${line}`);
@@ -472,9 +496,10 @@ export async function run(): Promise<BenchReport> {
     progress(`frames ${JSON.stringify({ studioFrames, threeFrames })}`);
     const ia = await studioInteractions(browser, studio);
     progress(`interactions ${JSON.stringify(ia)}`);
+    const press = await outlinerPress(browser, studio.page);
     const ds = await dopeSheetInteractions(browser, studio.page);
-    progress(`dope sheet ${JSON.stringify(ds)}`);
-    const all = { ...ia, ...ds };
+    progress(`dope sheet ${JSON.stringify({ press, ...ds })}`);
+    const all = { ...ia, ...ds, press };
     const inAll = (x: Interaction) => (x.handlerCpuMs ?? 0) + (x.frameCpuMs ?? 0) + (x.renderOuterCpuMs ?? 0);
     const main = median(studioFrames.map((f) => f.mainMs)), threeMain = median(threeFrames.map((f) => f.mainMs));
     const cpu = median(studioFrames.map((f) => f.mainCpuMs)), threeCpu = median(threeFrames.map((f) => f.mainCpuMs));
@@ -514,7 +539,7 @@ export async function run(): Promise<BenchReport> {
           studio: `${fmt(ds[k].handlerCpuMs)} / ${fmt(ds[k].frameCpuMs)} / ${fmt(ds[k].renderCpuMs)}`,
           'three.js': '',
         }]),
-        ...(['key', 'undo', 'select', 'scroll', 'dsKey', 'dsScroll'] as const).map((k) => ({
+        ...(['key', 'undo', 'select', 'press', 'scroll', 'dsKey', 'dsScroll'] as const).map((k) => ({
           measure: `${k in DS_LABELS ? DS_LABELS[k as keyof typeof DS_LABELS] : LABELS[k as keyof typeof LABELS]}: in all, handlers + frame callback + style+layout+paint counted once (ms)`,
           studio: `${fmt(inAll(all[k]))} (${fmt(all[k].handlerCpuMs)} + ${fmt(all[k].frameCpuMs)} + ${fmt(all[k].renderOuterCpuMs)})`,
           'three.js': '',
@@ -524,6 +549,7 @@ export async function run(): Promise<BenchReport> {
         `frame callback CPU ratio three.js / studio = ${(threeCpu / cpu).toFixed(2)} (goal >= 3; medians of ${ROUNDS} interleaved rounds of ${FRAMES} frames, GC before each; per round ${ratios.map((r) => r.toFixed(2)).join(', ')})`,
         'thread CPU: trace events\' thread time on the page\'s main thread (FireAnimationFrame, RunTask), so a loaded machine that deschedules the page does not inflate it; GL calls are queued to the GPU process, not waited for',
         'goals: open <= 3000 ms with no long task over 200 ms; frame callback <= 8 ms; n, undo, select, scroll <= 16 ms and no long task',
+        'outliner press: a second selection, the mouse moved over the row before the measured window (the click above includes the move, the hover and Playwright\'s checks, and the first showing of the inspector\'s fields)',
         'dope sheet: opened by its toggle after the interactions above; its key click is a mouse press at the key\'s centre (no locator checks in the window); goal <= 16 ms in all and no long task, like the outliner\'s',
         '"in all" counts each style / layout / paint event once: the sums in the rows above also count the trace\'s nested Paint events and the layouts forced inside handlers and frame callbacks',
       ],
@@ -539,7 +565,7 @@ export async function run(): Promise<BenchReport> {
           keyWallMs: ia.key.ms,
           dsKeyMs: ds.dsKey.cpuMs, dsScrollMs: ds.dsScroll.cpuMs,
           keyInAllMs: inAll(ia.key), undoInAllMs: inAll(ia.undo), selectInAllMs: inAll(ia.select), scrollInAllMs: inAll(ia.scroll),
-          dsKeyInAllMs: inAll(ds.dsKey), dsScrollInAllMs: inAll(ds.dsScroll),
+          dsKeyInAllMs: inAll(ds.dsKey), dsScrollInAllMs: inAll(ds.dsScroll), pressInAllMs: inAll(press),
         },
       },
     };

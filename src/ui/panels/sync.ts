@@ -41,6 +41,7 @@ export class PanelSync {
     store.selection.subscribe((i) => {
       p.outliner.setSelected(i);
       this.refreshSelection();
+      this.live(); // the fields now, so the selection costs one layout, not one here and one in the next frame
     });
     store.historyChanged.subscribe(() => this.syncHistory());
     this.syncHistory();

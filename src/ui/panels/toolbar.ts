@@ -128,10 +128,13 @@ export class Toolbar {
   }
 
   setHistory(canUndo: boolean, canRedo: boolean, undoLabel: string | null, redoLabel: string | null): void {
-    this.undo.disabled = !canUndo;
-    this.redo.disabled = !canRedo;
-    this.undo.title = undoLabel ? `Undo ${undoLabel} (Ctrl+Z)` : 'Undo (Ctrl+Z)';
-    this.redo.title = redoLabel ? `Redo ${redoLabel} (Ctrl+Shift+Z)` : 'Redo (Ctrl+Shift+Z)';
+    // Only what changed: writing `disabled` or `title` restyles the button even when the value is the same.
+    const undoTitle = undoLabel ? `Undo ${undoLabel} (Ctrl+Z)` : 'Undo (Ctrl+Z)';
+    const redoTitle = redoLabel ? `Redo ${redoLabel} (Ctrl+Shift+Z)` : 'Redo (Ctrl+Shift+Z)';
+    if (this.undo.disabled === canUndo) this.undo.disabled = !canUndo;
+    if (this.redo.disabled === canRedo) this.redo.disabled = !canRedo;
+    if (this.undo.title !== undoTitle) this.undo.title = undoTitle;
+    if (this.redo.title !== redoTitle) this.redo.title = redoTitle;
   }
 
   private takeFile(): void {
