@@ -49,6 +49,7 @@ export class InspectorFields {
     this.facts = el('dl', { class: 'facts' }, ['Mesh', 'Material', 'Parent'].flatMap((term, k) => [el('dt', { text: term }), this.factValues[k]]));
     this.keyState = el('p', { class: 'key-state', testid: 'key-state' });
     this.modeSelect = el('select', { attrs: { 'aria-label': 'Object interpolation' }, testid: 'object-interpolation' });
+    setOptions(this.modeSelect, [['', 'scene'], ...MODES.map((m) => [m, m] as const)]); // the first names the scene's mode on show
     this.modeSelect.addEventListener('change', () => {
       const v = this.modeSelect.value;
       this.callbacks.onMode(v === '' ? null : (v as Mode));
@@ -80,7 +81,7 @@ export class InspectorFields {
     setText(this.factValues[2], info.parent);
     if (this.sceneMode !== info.sceneMode) {
       this.sceneMode = info.sceneMode;
-      setOptions(this.modeSelect, [['', `scene (${info.sceneMode})`], ...MODES.map((m) => [m, m] as const)]);
+      this.modeSelect.options[0].text = `scene (${info.sceneMode})`;
     }
     const mode = info.mode ?? '';
     if (this.modeSelect.value !== mode) this.modeSelect.value = mode;

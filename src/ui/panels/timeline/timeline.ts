@@ -123,9 +123,11 @@ export class TimelineStrip {
   private placeMarkers(): void {
     const list = this.markers.children;
     while (list.length > this.keyFrames.length) list[list.length - 1].remove();
-    while (list.length < this.keyFrames.length) this.markers.append(el('div', { class: 'tl-marker', testid: 'keyframe-marker' }));
+    const fresh: HTMLElement[] = [];
+    for (let k = list.length; k < this.keyFrames.length; k++) fresh.push(el('div', { class: 'tl-marker', testid: 'keyframe-marker' }));
+    const kept = list.length;
     this.keyFrames.forEach((f, k) => {
-      const m = list[k] as HTMLElement;
+      const m = k < kept ? (list[k] as HTMLElement) : fresh[k - kept]; // new markers are filled before they join the page
       const frame = String(f);
       if (m.dataset.frame !== frame) {
         m.dataset.frame = frame;
@@ -136,6 +138,7 @@ export class TimelineStrip {
       m.classList.toggle('current', f === this.frame);
       m.classList.toggle('selected', this.selectedKeys.has(f));
     });
+    if (fresh.length > 0) this.markers.append(...fresh);
   }
 
   private layoutTicks(): void {
