@@ -356,9 +356,7 @@ async function interaction(browser: Browser, page: Page, type: string, act: () =
     const tasks = b.longtasks.filter(([t, d]) => t + d >= ia.t0);
     done({ ms: (end - ia.t0) + (next ? next[1] : 0), longestTaskMs: Math.max(0, ...tasks.map(([, d]) => d)) });
   })))`)) as Interaction;
-  const txt = (await browser.stopTracing()).toString('utf8');
-  if (process.env.TMP_TRACE) (await import('node:fs')).writeFileSync(`${process.env.TMP_TRACE}-${type}-${Date.now()}.json`, txt);
-  const trace = traceCpu(txt);
+  const trace = traceCpu((await browser.stopTracing()).toString('utf8'));
   return {
     ...r, cpuMs: trace.taskUs / 1000, longestTaskCpuMs: trace.longestTaskUs / 1000,
     handlerCpuMs: trace.inputUs / 1000, frameCpuMs: trace.longestFrameUs / 1000, renderCpuMs: trace.renderUs / 1000,

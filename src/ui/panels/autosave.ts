@@ -8,7 +8,7 @@
 // text only via textContent.
 // Cost: O(1) per status change; a status equal to the one shown writes nothing.
 import type { AutosaveStatus } from '../session/autosave';
-import { button, el } from '../widgets/dom';
+import { button, el, setAttr, setText } from '../widgets/dom';
 
 /** The indicator and the warning. */
 export class AutosaveView {
@@ -33,13 +33,12 @@ export class AutosaveView {
   /** Shows a status of the autosave (null: no storage in this browser). */
   show(status: AutosaveStatus | null): void {
     const state = status?.state ?? 'off';
-    if (this.indicator.dataset.state !== state || !this.indicator.textContent) { // an unchanged state writes nothing (no restyle of the toolbar)
-      this.indicator.dataset.state = state;
-      this.indicator.textContent = state === 'saved' ? 'Saved' : state === 'pending' ? 'Saving…' : state === 'failed' ? 'Not saved' : 'No autosave';
-      this.indicator.title = state === 'saved' ? 'Your work is autosaved in this browser'
-        : state === 'failed' ? 'Autosave is failing: save the scene file to keep your latest changes'
-          : state === 'off' ? 'This browser gives the page no storage: nothing is autosaved' : 'Autosaving…';
-    }
+    // an unchanged state writes nothing (no restyle of the toolbar)
+    setAttr(this.indicator, 'data-state', state);
+    setText(this.indicator, state === 'saved' ? 'Saved' : state === 'pending' ? 'Saving…' : state === 'failed' ? 'Not saved' : 'No autosave');
+    setAttr(this.indicator, 'title', state === 'saved' ? 'Your work is autosaved in this browser'
+      : state === 'failed' ? 'Autosave is failing: save the scene file to keep your latest changes'
+        : state === 'off' ? 'This browser gives the page no storage: nothing is autosaved' : 'Autosaving…');
     if (status?.state === 'failed') {
       this.warningText.textContent = `Autosave failed: ${status.message}. Your latest changes are only in this tab; save the scene file to keep them (the studio keeps retrying).`;
       this.warning.hidden = this.covered;

@@ -10,7 +10,7 @@
 // Cost: setObjects is O(n) in arrays (tree order) plus the rows in view;
 // setSelected, scrolling and refreshes touch only the rows in view, and in
 // them only the attributes and texts whose value changed.
-import { el } from '../widgets/dom';
+import { el, setAttr, setText } from '../widgets/dom';
 import { VirtualList } from '../widgets/virtuallist';
 
 /** One outliner row's data. */
@@ -43,8 +43,6 @@ export class Outliner {
   private position: Int32Array = new Int32Array(0);
   private parents: Uint8Array = new Uint8Array(0);
   private selected = -1;
-  /** What each pooled row shows now (its text nodes and the values last written). */
-  private readonly rowState = new WeakMap<HTMLElement, RowState>();
 
   constructor(private readonly callbacks: OutlinerCallbacks) {
     this.list = new VirtualList({
@@ -104,10 +102,9 @@ export class Outliner {
   }
 
   private createRow(): HTMLElement {
-    const name = document.createTextNode(''), hint = document.createTextNode('');
-    const row = el('div', { class: 'row' }, [el('span', { class: 'name' }, [name]), el('span', { class: 'hint' }, [hint])]);
-    const li = el('li', { testid: 'object-item', attrs: { role: 'treeitem', tabindex: '-1' } }, [row]);
-    this.rowState.set(li, { row, name, hint, index: -1, depth: -1, selected: false, expanded: false });
+    const li = el('li', { testid: 'object-item', attrs: { role: 'treeitem', tabindex: '-1' } }, [
+      el('div', { class: 'row' }, [el('span', { class: 'name' }), el('span', { class: 'hint' })]),
+    ]);
     return li;
   }
 
@@ -115,33 +112,18 @@ export class Outliner {
   private renderRow(li: HTMLElement, k: number): void {
     const i = this.order[k];
     const item = this.items[i];
-    const r = this.rowState.get(li)!;
-    const hint = item.hint ?? '';
-    if (r.index !== i || r.name.data !== item.name) {
-      r.name.data = item.name;
-      li.dataset.name = item.name;
-    }
-    if (r.hint.data !== hint) r.hint.data = hint;
-    if (r.index !== i) {
-      r.index = i;
-      li.dataset.index = String(i);
-    }
-    const depth = this.depth[i], selected = i === this.selected, expanded = this.parents[i] === 1;
-    if (r.depth !== depth) {
-      r.depth = depth;
-      r.row.style.paddingLeft = `${6 + 14 * depth}px`;
-      li.setAttribute('aria-level', String(depth + 1));
-    }
-    if (r.selected !== selected || !li.hasAttribute('aria-selected')) {
-      r.selected = selected;
-      li.setAttribute('aria-selected', selected ? 'true' : 'false');
-      li.tabIndex = selected ? 0 : -1;
-    }
-    if (r.expanded !== expanded) {
-      r.expanded = expanded;
-      if (expanded) li.setAttribute('aria-expanded', 'true');
-      else li.removeAttribute('aria-expanded');
-    }
+    const row = li.firstElementChild as HTMLElement;
+    const [name, hint] = row.children;
+    setText(name, item.name);
+    setText(hint, item.hint ?? '');
+    const pad = `${6 + 14 * this.depth[i]}px`;
+    if (row.style.paddingLeft !== pad) row.style.paddingLeft = pad;
+    setAttr(li, 'data-name', item.name);
+    setAttr(li, 'data-index', String(i));
+    setAttr(li, 'aria-level', String(this.depth[i] + 1));
+    setAttr(li, 'aria-selected', String(i === this.selected));
+    setAttr(li, 'tabindex', i === this.selected ? '0' : '-1');
+    setAttr(li, 'aria-expanded', this.parents[i] ? 'true' : null);
   }
 
   private pick(target: EventTarget | null): void {
@@ -155,17 +137,6 @@ export class Outliner {
     e.stopPropagation();
     this.pick(e.target);
   }
-}
-
-/** A pooled row's parts and the values it shows. */
-interface RowState {
-  readonly row: HTMLElement;
-  readonly name: Text;
-  readonly hint: Text;
-  index: number;
-  depth: number;
-  selected: boolean;
-  expanded: boolean;
 }
 
 /** The tree in display order: parents first, each followed by its children (depth-first, index order). */

@@ -8,7 +8,7 @@
 // selects blur after a pointer-made choice so the keys work again at once.
 // Cost: setters write only when the value changed.
 import { MODES, type Mode } from '../../anim/mode';
-import { button, el, setOptions, setPressed } from '../widgets/dom';
+import { button, el, setAttr, setOptions, setPressed } from '../widgets/dom';
 import type { Action } from '../input/keys';
 
 /** An example scene the menu offers (files/loader.ts lists them). */
@@ -129,12 +129,10 @@ export class Toolbar {
 
   setHistory(canUndo: boolean, canRedo: boolean, undoLabel: string | null, redoLabel: string | null): void {
     // Only what changed: writing `disabled` or `title` restyles the button even when the value is the same.
-    const undoTitle = undoLabel ? `Undo ${undoLabel} (Ctrl+Z)` : 'Undo (Ctrl+Z)';
-    const redoTitle = redoLabel ? `Redo ${redoLabel} (Ctrl+Shift+Z)` : 'Redo (Ctrl+Shift+Z)';
-    if (this.undo.disabled === canUndo) this.undo.disabled = !canUndo;
-    if (this.redo.disabled === canRedo) this.redo.disabled = !canRedo;
-    if (this.undo.title !== undoTitle) this.undo.title = undoTitle;
-    if (this.redo.title !== redoTitle) this.redo.title = redoTitle;
+    setAttr(this.undo, 'disabled', canUndo ? null : '');
+    setAttr(this.redo, 'disabled', canRedo ? null : '');
+    setAttr(this.undo, 'title', undoLabel ? `Undo ${undoLabel} (Ctrl+Z)` : 'Undo (Ctrl+Z)');
+    setAttr(this.redo, 'title', redoLabel ? `Redo ${redoLabel} (Ctrl+Shift+Z)` : 'Redo (Ctrl+Shift+Z)');
   }
 
   private takeFile(): void {

@@ -1,6 +1,8 @@
 // Tiny DOM construction helpers shared by the widgets.
 // Invariant: text only ever enters the DOM through `textContent`, never as HTML,
 // so names and messages read from scene files cannot inject markup.
+// setText / setAttr write only a value that differs: an equal write would
+// still restyle or lay out the element (a `title` even restyles it).
 // Cost: one element per call; no global state.
 
 /** Options for {@link el}: class, text, attributes and dataset entries. */
@@ -56,4 +58,15 @@ export function isTypingTarget(target: EventTarget | null): boolean {
   if (target.isContentEditable) return true;
   const tag = target.tagName;
   return tag === 'INPUT' || tag === 'SELECT' || tag === 'TEXTAREA';
+}
+
+/** Sets an element's text when it differs. */
+export function setText(e: Element, text: string): void {
+  if (e.textContent !== text) e.textContent = text;
+}
+
+/** Sets an attribute when it differs (null removes it). */
+export function setAttr(e: Element, name: string, value: string | null): void {
+  if (value === null) e.removeAttribute(name);
+  else if (e.getAttribute(name) !== value) e.setAttribute(name, value);
 }

@@ -12,7 +12,7 @@
 // input values, only when the matrix differs from the one shown.
 import { composeTransform, decomposeTransform, mat3FromQuat, quatFromMat3 } from '../../../math';
 import { MODES, type Mode } from '../../../anim/mode';
-import { button, el, setOptions } from '../../widgets/dom';
+import { button, el, setOptions, setText } from '../../widgets/dom';
 import { eulerFromMat3, mat3FromEuler } from './euler';
 import { formatNumber, parseNumber } from '../../widgets/format';
 import type { InspectorCallbacks, InspectorInfo } from './types';
@@ -202,10 +202,7 @@ export class InspectorFields {
   }
 }
 
-/** Sets an element's text only when it differs (an equal write would still dirty its layout). */
-function setText(e: HTMLElement, text: string): void {
-  if (e.textContent !== text) e.textContent = text;
-}
+
 
 function sameMatrix(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
   for (let i = 0; i < 16; i++) if (a[i] !== b[i]) return false;

@@ -13,7 +13,7 @@
 // rewritten only when the key list changes, and then only the markers whose
 // frame differs; setFrame touches two styles.
 import type { SessionStore } from '../../session/store';
-import { el } from '../../widgets/dom';
+import { el, setAttr } from '../../widgets/dom';
 import { clampFrame } from '../../session/playback';
 import { releaseFocus } from '../../input/pointer';
 import { tickFrames, tickSteps } from '../../widgets/ticks';
@@ -128,11 +128,8 @@ export class TimelineStrip {
     const kept = list.length;
     this.keyFrames.forEach((f, k) => {
       const m = k < kept ? (list[k] as HTMLElement) : fresh[k - kept]; // new markers are filled before they join the page
-      const frame = String(f);
-      if (m.dataset.frame !== frame) {
-        m.dataset.frame = frame;
-        m.title = `key at frame ${f}`;
-      }
+      setAttr(m, 'data-frame', String(f));
+      setAttr(m, 'title', `key at frame ${f}`);
       const left = `${this.percent(f)}%`;
       if (m.style.left !== left) m.style.left = left;
       m.classList.toggle('current', f === this.frame);
