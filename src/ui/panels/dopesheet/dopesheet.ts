@@ -9,8 +9,9 @@
 // data-frame, aria-selected), so 10,000 keys cost what the few hundred in
 // view cost; rows and keys are reused and only attributes whose value
 // changed are written (a selection or frame change restyles the keys it
-// changes, nothing else; tooltips are written on pointer-over); rendering happens at most once per animation
-// frame (render requests coalesce); names reach the DOM as text only.
+// changes, nothing else; tooltips are written on pointer-over); rendering
+// happens at most once per animation frame (render requests coalesce);
+// names reach the DOM as text only.
 // Cost: a render is O(rows in view x log keys + keys in view) in script and
 // O(what changed) in the DOM.
 import { el } from '../../widgets/dom';

@@ -202,8 +202,6 @@ export class InspectorFields {
   }
 }
 
-
-
 function sameMatrix(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
   for (let i = 0; i < 16; i++) if (a[i] !== b[i]) return false;
   return true;
