@@ -8,8 +8,9 @@
 // "false"; a parent index that is out of range or forms a cycle puts the
 // object at the root rather than losing it; selecting scrolls its row into view.
 // Cost: setObjects is O(n) in arrays (tree order) plus the rows in view;
-// setSelected, scrolling and refreshes touch only the rows in view.
-import { el } from '../widgets/dom';
+// setSelected, scrolling and refreshes touch only the rows in view, and in
+// them only the attributes and texts whose value changed.
+import { el, setAttr, setText } from '../widgets/dom';
 import { VirtualList } from '../widgets/virtuallist';
 
 /** One outliner row's data. */
@@ -107,21 +108,22 @@ export class Outliner {
     return li;
   }
 
+  /** Fills a row, writing only what differs from what it shows (a refresh of an unchanged row touches nothing). */
   private renderRow(li: HTMLElement, k: number): void {
     const i = this.order[k];
     const item = this.items[i];
     const row = li.firstElementChild as HTMLElement;
-    const [name, hint] = row.children as unknown as [HTMLElement, HTMLElement];
-    name.textContent = item.name;
-    hint.textContent = item.hint ?? '';
-    row.style.paddingLeft = `${6 + 14 * this.depth[i]}px`;
-    li.dataset.name = item.name;
-    li.dataset.index = String(i);
-    li.setAttribute('aria-level', String(this.depth[i] + 1));
-    li.setAttribute('aria-selected', i === this.selected ? 'true' : 'false');
-    li.tabIndex = i === this.selected ? 0 : -1;
-    if (this.parents[i]) li.setAttribute('aria-expanded', 'true');
-    else li.removeAttribute('aria-expanded');
+    const [name, hint] = row.children;
+    setText(name, item.name);
+    setText(hint, item.hint ?? '');
+    const pad = `${6 + 14 * this.depth[i]}px`;
+    if (row.style.paddingLeft !== pad) row.style.paddingLeft = pad;
+    setAttr(li, 'data-name', item.name);
+    setAttr(li, 'data-index', String(i));
+    setAttr(li, 'aria-level', String(this.depth[i] + 1));
+    setAttr(li, 'aria-selected', String(i === this.selected));
+    setAttr(li, 'tabindex', i === this.selected ? '0' : '-1');
+    setAttr(li, 'aria-expanded', this.parents[i] ? 'true' : null);
   }
 
   private pick(target: EventTarget | null): void {

@@ -8,7 +8,7 @@
 // selects blur after a pointer-made choice so the keys work again at once.
 // Cost: setters write only when the value changed.
 import { MODES, type Mode } from '../../anim/mode';
-import { button, el, setOptions, setPressed } from '../widgets/dom';
+import { button, el, setAttr, setOptions, setPressed } from '../widgets/dom';
 import type { Action } from '../input/keys';
 
 /** An example scene the menu offers (files/loader.ts lists them). */
@@ -128,10 +128,11 @@ export class Toolbar {
   }
 
   setHistory(canUndo: boolean, canRedo: boolean, undoLabel: string | null, redoLabel: string | null): void {
-    this.undo.disabled = !canUndo;
-    this.redo.disabled = !canRedo;
-    this.undo.title = undoLabel ? `Undo ${undoLabel} (Ctrl+Z)` : 'Undo (Ctrl+Z)';
-    this.redo.title = redoLabel ? `Redo ${redoLabel} (Ctrl+Shift+Z)` : 'Redo (Ctrl+Shift+Z)';
+    // Only what changed: writing `disabled` or `title` restyles the button even when the value is the same.
+    setAttr(this.undo, 'disabled', canUndo ? null : '');
+    setAttr(this.redo, 'disabled', canRedo ? null : '');
+    setAttr(this.undo, 'title', undoLabel ? `Undo ${undoLabel} (Ctrl+Z)` : 'Undo (Ctrl+Z)');
+    setAttr(this.redo, 'title', redoLabel ? `Redo ${redoLabel} (Ctrl+Shift+Z)` : 'Redo (Ctrl+Shift+Z)');
   }
 
   private takeFile(): void {
