@@ -34,9 +34,32 @@ export function parseScene(text: string, fileName: string): SceneResult {
     c.add([], `expected a JSON object (an Inbetween scene), got ${describeType(root)}`);
     return { ok: false, errors: c.errors };
   }
-  if (!readHeader(c, root)) return { ok: false, errors: c.errors };
-  const scene = readBody(c, root, fileName, root.get('version') as number);
-  return scene && c.errors.length === 0 ? { ok: true, scene } : { ok: false, errors: c.errors };
+  const parts = checkRoot(c, root, fileName);
+  if (!parts || c.errors.length > 0) return { ok: false, errors: c.errors };
+  return { ok: true, scene: withObjects(parts, parts.objects.map((o) => buildObject(o, parts.timeline.start))) };
+}
+
+/** A scene file's validated parts: the Scene's fields, the objects still as drafts (keys read, no Timeline built). */
+export type SceneParts = Omit<Scene, 'objects'> & { objects: ObjectDraft[] };
+
+/**
+ * Validates a parsed scene file (header, then body), recording every problem
+ * in `c`; returns the parts, or undefined when it found a problem (some
+ * problems are recorded without making the parts undefined: check c.errors).
+ */
+export function checkRoot(c: Checker, root: JsonObject, fileName: string): SceneParts | undefined {
+  if (!readHeader(c, root)) return undefined;
+  return readBody(c, root, fileName, root.get('version') as number);
+}
+
+/** The parts with `objects` in place of the drafts, fields in the Scene's order. */
+export function withObjects<O>(p: SceneParts, objects: O[]): Omit<Scene, 'objects'> & { objects: O[] } {
+  return { name: p.name, timeline: p.timeline, background: p.background, meshes: p.meshes, materials: p.materials, objects, cameras: p.cameras, lights: p.lights };
+}
+
+/** A validated object's fields other than its timeline, in the SceneObject's order (timeline after matrix). */
+export function objectFields(o: ObjectDraft): Omit<SceneObject, 'timeline'> {
+  return { name: o.name as string, parent: o.parent ?? null, mesh: o.mesh ?? null, material: o.material ?? null, matrix: o.matrix as Float64Array, interpolation: o.interpolation ?? null };
 }
 
 /** Formats problems as `FILE: json.path: what is wrong` lines. */
@@ -60,7 +83,7 @@ function readHeader(c: Checker, root: JsonObject): boolean {
   return c.errors.length === before;
 }
 
-function readBody(c: Checker, root: JsonObject, fileName: string, version: number): Scene | undefined {
+function readBody(c: Checker, root: JsonObject, fileName: string, version: number): SceneParts | undefined {
   c.knownKeys(root, [], ROOT_KEYS);
   const name = root.has('name') ? c.string(root.get('name'), ['name']) : defaultName(fileName);
   const timeline = readTimeline(c, root.get('timeline'), version);
@@ -79,7 +102,7 @@ function readBody(c: Checker, root: JsonObject, fileName: string, version: numbe
     background: [background[0], background[1], background[2]],
     meshes: meshes as MeshDecl[],
     materials: materials as Material[],
-    objects: objects.map((o) => buildObject(o, timeline.start)),
+    objects,
     cameras: cameras as Camera[],
     lights: lights as Light[],
   };
@@ -89,15 +112,8 @@ function readBody(c: Checker, root: JsonObject, fileName: string, version: numbe
 function buildObject(o: ObjectDraft, start: number): SceneObject {
   const matrix = o.matrix as Float64Array;
   const keys = o.keys.length > 0 ? o.keys : [{ frame: start, matrix }];
-  return {
-    name: o.name as string,
-    parent: o.parent ?? null,
-    mesh: o.mesh ?? null,
-    material: o.material ?? null,
-    matrix,
-    timeline: new Timeline(keys),
-    interpolation: o.interpolation ?? null,
-  };
+  const f = objectFields(o);
+  return { name: f.name, parent: f.parent, mesh: f.mesh, material: f.material, matrix, timeline: new Timeline(keys), interpolation: f.interpolation };
 }
 
 function defaultName(fileName: string): string {

@@ -6,14 +6,11 @@
 // and order as s;
 // toWire never reads a Timeline's internals, only its public API; the typed
 // arrays of a wire are owned by whoever receives them (transfer list).
-// parseReply is the worker's whole job as a pure function (text -> the
-// reply it posts), so the protocol is tested without a worker.
+// The worker's reply is built in reply.ts (parseReply).
 // Cost: O(keys) both ways; rebuilding runs in slices so the caller can yield.
 import type { Ease } from '../anim/ease';
 import { STRIDE } from '../anim/keys';
 import { Timeline } from '../anim/timeline';
-import type { SceneError } from './check';
-import { parseScene } from './load';
 import type { Scene, SceneObject } from './model';
 
 /** An object without its timeline (which travels in the wire's arrays). */
@@ -88,19 +85,4 @@ export async function fromWire(wire: SceneWire, pause: () => Promise<void>, slic
     }
   }
   return { ...wire.scene, objects: out };
-}
-
-/** What the parse worker posts for a text: the packed scene or the errors, and the buffers to transfer. */
-export function parseReply(text: string, name: string): {
-  reply: { ok: true; wire: SceneWire } | { ok: false; errors: SceneError[] };
-  transfer: ArrayBuffer[];
-} {
-  try {
-    const r = parseScene(text, name);
-    if (!r.ok) return { reply: { ok: false, errors: r.errors }, transfer: [] };
-    const { wire, transfer } = toWire(r.scene);
-    return { reply: { ok: true, wire }, transfer };
-  } catch (err) {
-    return { reply: { ok: false, errors: [{ path: '(root)', message: `could not be read (${err instanceof Error ? err.message : String(err)})` }] }, transfer: [] };
-  }
 }

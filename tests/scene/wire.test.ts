@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { parseScene, serializeScene } from '../../src/scene';
-import { fromWire, parseReply, toWire } from '../../src/scene/wire';
+import { fromWire, toWire } from '../../src/scene/wire';
+import { parseReply } from '../../src/scene/reply';
 import { MODES } from '../../src/anim';
 import { STRIDE } from '../../src/anim/keys';
 

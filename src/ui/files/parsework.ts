@@ -1,7 +1,7 @@
 // The parse worker's whole job as a function (parse.worker.ts posts what it
 // returns; tests call it directly): read the request's text (a string, or a
 // Blob such as the chosen File, decoded here so the page never holds the
-// string), validate it (scene/wire.ts parseReply) and, for a string request,
+// string), validate it (scene/reply.ts parseReply) and, for a string request,
 // hand back the text as a Blob for the autosave's base record, so the page
 // never copies or encodes megabytes of text in one task.
 // Invariants: never throws (a Blob that cannot be read is an error at the
@@ -9,7 +9,7 @@
 // The reply carries the read and parse times (WorkerTiming) for the page's
 // performance measures.
 // Cost: O(text) on the worker's thread.
-import { parseReply } from '../../scene/wire';
+import { parseReply } from '../../scene/reply';
 import type { ParseReply, ParseRequest } from './parser';
 
 /** The reply to one request, and the buffers to transfer with it. */

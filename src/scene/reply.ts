@@ -1,0 +1,29 @@
+// The parse worker's whole job as a pure function (text -> the reply it
+// posts), so the protocol is tested without a worker: the packed scene
+// (packscene.ts, the fast path, when it can; else parseScene then toWire)
+// or every problem parseScene finds.
+// Invariants: never throws; the reply is the one parseScene + toWire would
+// give, bit for bit (packscene.ts gives up rather than differ); a failed
+// parse transfers nothing.
+// Cost: O(text); a file the fast path gives up on is read twice.
+import type { SceneError } from './check';
+import { parseScene } from './load';
+import { packScene } from './packscene';
+import { type SceneWire, toWire } from './wire';
+
+/** What the parse worker posts for a text: the packed scene or the errors, and the buffers to transfer. */
+export function parseReply(text: string, name: string): {
+  reply: { ok: true; wire: SceneWire } | { ok: false; errors: SceneError[] };
+  transfer: ArrayBuffer[];
+} {
+  try {
+    const fast = packScene(text, name);
+    if (fast) return { reply: { ok: true, wire: fast.wire }, transfer: fast.transfer };
+    const r = parseScene(text, name);
+    if (!r.ok) return { reply: { ok: false, errors: r.errors }, transfer: [] };
+    const { wire, transfer } = toWire(r.scene);
+    return { reply: { ok: true, wire }, transfer };
+  } catch (err) {
+    return { reply: { ok: false, errors: [{ path: '(root)', message: `could not be read (${err instanceof Error ? err.message : String(err)})` }] }, transfer: [] };
+  }
+}
