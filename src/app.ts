@@ -14,7 +14,7 @@ import { runAction } from './ui/actions/actions';
 import type { ActionHost, ViewControl } from './ui/actions/host';
 import { FileFeatures } from './ui/files/filefeatures';
 import { DropZone } from './ui/files/files';
-import { DEFAULT_SCENE, listExamples } from './ui/files/loader';
+import { DEFAULT_SCENE, type fetchBlob, listExamples } from './ui/files/loader';
 import type { SceneFiles } from './ui/files/open';
 import { FlyKeys } from './ui/input/fly';
 import { attachKeyboard } from './ui/input/keyboard';
@@ -149,14 +149,18 @@ export class Studio implements ActionHost {
     this.dopesheet.keySelection.subscribe(() => this.requestDraw());
   }
 
-  /** Opens the start scene (`?scene=`, else this tab's autosave, else the default example) and starts the loop. */
-  async start(search: string): Promise<void> {
+  /**
+   * Opens the start scene (`?scene=`, else this tab's autosave, else the
+   * default example) and starts the loop. `fetched`: the `?scene=` URL's
+   * fetch, when the page entry began it before building the studio.
+   */
+  async start(search: string, fetched?: ReturnType<typeof fetchBlob>): Promise<void> {
     void listExamples().then((list) => this.toolbar.setExamples(list));
     void this.tool.load().then(() => this.requestDraw()); this.inspector.preload(); // pointer half now, inspector fields at idle
     this.keeper = await WorkKeeper.open(this.store, (st) => this.autosaveView.show(st));
     const url = new URLSearchParams(search).get('scene');
     const errors: string[] = [];
-    if (url) errors.push(...(await this.files.loadUrl(url)) ?? []);
+    if (url) errors.push(...(await this.files.loadUrl(url, fetched)) ?? []);
     else {
       const r = await this.keeper.restore((text, name) => this.files.parseOffPage(text, name)); // big bases parse on the worker
       if (r.kind === 'restored') this.status.show([r.message, ...r.warnings].join(' '), 6000);

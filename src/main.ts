@@ -1,13 +1,20 @@
-// Page entry of the studio (index.html): styles, the Studio, the start scene.
+// Page entry of the studio (index.html): styles, the Studio, the start scene
+// (a `?scene=` URL fetched from the first moment).
 // Invariants: a page without WebGL2 (or without storage) still explains
 // itself in text instead of failing silently.
 // Cost: one Studio per page.
 import './styles/studio.css';
 import { Studio } from './app';
+import { fetchBlob } from './ui/files/loader';
+
+// A `?scene=` file starts downloading now, while the studio builds (a big
+// scene's body takes longer to arrive than the studio takes to start).
+const scene = new URLSearchParams(location.search).get('scene');
+const fetched = scene ? fetchBlob(scene) : undefined;
 
 try {
   const studio = new Studio(document.body);
-  void studio.start(location.search);
+  void studio.start(location.search, fetched);
 } catch (err) {
   const message = document.createElement('p');
   message.className = 'fatal';

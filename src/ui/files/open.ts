@@ -58,9 +58,13 @@ export class SceneFiles {
     this.report(await this.loadUrl(url), url);
   }
 
-  /** Fetches and installs a scene URL; returns the error lines, or null on success. */
-  async loadUrl(url: string): Promise<string[] | null> {
-    const r = await fetchBlob(url);
+  /**
+   * Fetches and installs a scene URL; returns the error lines, or null on
+   * success. `fetched`: the fetch of `url` already under way (the start
+   * scene's, begun before the studio was built), used instead of a new one.
+   */
+  async loadUrl(url: string, fetched?: ReturnType<typeof fetchBlob>): Promise<string[] | null> {
+    const r = await (fetched ?? fetchBlob(url));
     return r.ok ? this.loadTextAsync(r.blob, url) : [r.message];
   }
 
