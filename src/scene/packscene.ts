@@ -22,6 +22,7 @@ import { STRIDE, packKeys } from '../anim/keys';
 import { type Ease, toEase } from '../anim/ease';
 import { Checker } from './check';
 import type { Json, JsonObject } from './json';
+import { ObjectSplitter } from './objectsplit';
 import { checkRoot, objectFields, withObjects } from './load';
 import type { SceneWire, WireObject } from './wire';
 import { readEase } from './timing';
@@ -32,46 +33,106 @@ type Raw = Record<string, unknown>;
 /** A key with no keyframe field can hold this ease and nothing else. */
 const NO_EASE: Ease = 'linear';
 
+/** The wire and the buffers to transfer. */
+export type Packed = { wire: SceneWire; transfer: ArrayBuffer[] };
+
 /** The packed wire for valid scene text, or null (see the header: then parseScene decides). */
-export function packScene(text: string, fileName: string): { wire: SceneWire; transfer: ArrayBuffer[] } | null {
-  try {
-    return pack(text, fileName);
-  } catch {
-    return null;
-  }
+export function packScene(text: string, fileName: string): Packed | null {
+  const p = new ScenePacker();
+  p.push(text);
+  return p.finish(fileName);
 }
 
-function pack(text: string, fileName: string): { wire: SceneWire; transfer: ArrayBuffer[] } | null {
-  let raw: unknown;
-  try {
-    raw = JSON.parse(text.charCodeAt(0) === 0xfeff ? text.slice(1) : text);
-  } catch {
-    return null;
+/**
+ * packScene for text arriving in chunks: each object is read and its keys
+ * packed as soon as its text is complete (objectsplit.ts), so most of the
+ * work is done by the time the last chunk arrives; finish() reads the rest
+ * of the file and checks it all. The result is packScene's for the joined
+ * chunks.
+ */
+export class ScenePacker {
+  private readonly tally = new Tally();
+  private readonly keys = new KeyArrays();
+  private readonly objects: Json[] = [];
+  private readonly split = new ObjectSplitter((text) => this.object(text));
+  /** Keys written before the file's version is known: whether one has an "ease" (version 2 only). */
+  private easeField = false;
+  /** Objects without keyframes: their one key's index (its frame is the timeline's start, read last). */
+  private readonly unkeyed: number[] = [];
+
+  /** Takes the next chunk of text. */
+  push(chunk: string): void {
+    try {
+      this.split.push(chunk);
+    } catch {
+      this.split.fail();
+    }
   }
-  if (!isRaw(raw)) return null;
-  const tally = new Tally(text.indexOf('\\') >= 0);
-  const rawObjects = raw.objects;
-  if (!Array.isArray(rawObjects)) return null; // objects is required and an array (else parseScene reports it)
-  const keyframes: unknown[] = new Array(rawObjects.length);
-  const root = tally.object(raw, 'objects');
-  root.set('objects', rawObjects.map((o, i) => {
-    if (!isRaw(o)) return tally.json(o);
+
+  /** The packed wire once every chunk is in, or null. */
+  finish(fileName: string): Packed | null {
+    try {
+      return this.end(fileName);
+    } catch {
+      return null;
+    }
+  }
+
+  private object(text: string): void {
+    const o: unknown = JSON.parse(text);
+    if (!isRaw(o)) return this.split.fail();
+    const tally = this.tally;
+    let list: unknown = undefined;
     if (Object.hasOwn(o, 'keyframes')) {
-      keyframes[i] = o.keyframes;
+      list = o.keyframes;
       tally.props++;
     }
-    return tally.object(o, 'keyframes');
-  }));
-  tally.props++; // root's own "objects"
-  const c = new Checker();
-  const parts = checkRoot(c, root, fileName);
-  if (!parts || c.errors.length > 0) return null;
-  const version = root.get('version') as number;
-  const keys = packKeyframes(parts.objects.map((o) => o.matrix as Float64Array), keyframes, parts.timeline.start, version, tally);
-  if (!keys || tally.unsure || tally.props + tally.colons !== countColons(text)) return null;
-  const objects: WireObject[] = parts.objects.map(objectFields);
-  const wire: SceneWire = { scene: withObjects(parts, objects), ...keys };
-  return { wire, transfer: [keys.keyStart.buffer, keys.keyFrames.buffer, keys.keyMatrices.buffer, keys.keyData.buffer] as ArrayBuffer[] };
+    this.objects.push(tally.object(o, 'keyframes'));
+    const keys = this.keys;
+    const unkeyed = list === undefined || (Array.isArray(list) && list.length === 0);
+    if (!unkeyed && !Array.isArray(list)) return this.split.fail();
+    const n = unkeyed ? 1 : (list as unknown[]).length;
+    keys.grow(n);
+    const first = keys.count - n; // in the file
+    const a = first - keys.base; // in the block
+    if (unkeyed) {
+      if (!readMatrix(o.matrix, keys.matrices, a)) return this.split.fail();
+      this.unkeyed.push(first);
+    } else {
+      for (let k = 0; k < n; k++) {
+        const e = readKey((list as unknown[])[k], keys, a + k, k > 0, tally);
+        if (e === null) return this.split.fail();
+        if (e === undefined) continue;
+        this.easeField = true;
+        if (e !== NO_EASE) {
+          keys.eases[first + k] = e;
+          keys.eased = true;
+        }
+      }
+    }
+    keys.pack(a);
+  }
+
+  private end(fileName: string): Packed | null {
+    const split = this.split;
+    const text = split.root();
+    if (text === null) return null;
+    const raw: unknown = JSON.parse(text);
+    if (!isRaw(raw)) return null;
+    const tally = this.tally;
+    const root = tally.object(raw, 'objects');
+    root.set('objects', this.objects);
+    tally.props++; // the root's own "objects"
+    const c = new Checker();
+    const parts = checkRoot(c, root, fileName);
+    if (!parts || c.errors.length > 0) return null;
+    if (this.easeField && (root.get('version') as number) < 2) return null;
+    if (tally.props + tally.colons !== split.colons || (split.backslash && tally.colonInString)) return null;
+    const keys = this.keys.done(this.objects.length, this.unkeyed, parts.timeline.start);
+    const objects: WireObject[] = parts.objects.map(objectFields);
+    const wire: SceneWire = { scene: withObjects(parts, objects), ...keys };
+    return { wire, transfer: [keys.keyStart.buffer, keys.keyFrames.buffer, keys.keyMatrices.buffer, keys.keyData.buffer] as ArrayBuffer[] };
+  }
 }
 
 /** Counts what the parsed tree holds that shows as ':' in the text, converting values to Json on the way. */
@@ -80,11 +141,8 @@ class Tally {
   props = 0;
   /** Colons inside the strings seen (names and values). */
   colons = 0;
-  /** Set when a string holds a colon in a text with escapes (one could be an escaped colon, not in the text as ':'). */
-  unsure = false;
-
-  /** `escapes`: whether the text holds a backslash. */
-  constructor(private readonly escapes: boolean) {}
+  /** Whether a string seen holds a colon (in a text with escapes it could be an escaped one, not a ':' in the text). */
+  colonInString = false;
 
   /** A Json value for a parsed one (objects as Maps). */
   json(v: unknown): Json {
@@ -112,81 +170,111 @@ class Tally {
   private see(s: string): void {
     const n = countColons(s);
     this.colons += n;
-    if (n > 0 && this.escapes) this.unsure = true;
+    if (n > 0) this.colonInString = true;
   }
 }
 
-/** The keys of every object in wire layout, or null when any keyframe is not plainly valid and in order. */
-function packKeyframes(
-  matrices: Float64Array[], lists: unknown[], start: number, version: number, tally: Tally,
-): Pick<SceneWire, 'keyStart' | 'keyFrames' | 'keyMatrices' | 'keyEases' | 'keyData'> | null {
-  const n = lists.length;
-  const keyStart = new Int32Array(n + 1);
-  for (let i = 0; i < n; i++) {
-    const list = lists[i];
-    if (list !== undefined && !Array.isArray(list)) return null;
-    keyStart[i + 1] = keyStart[i] + Math.max(1, list === undefined ? 0 : list.length);
-  }
-  const total = keyStart[n];
-  const keyFrames = new Int32Array(total);
-  const keyMatrices = new Float64Array(16 * total);
-  const keyData = new Float64Array(STRIDE * total);
-  const eases: Ease[] = new Array<Ease>(total).fill(NO_EASE);
-  const scratch = new Scratch();
-  let eased = false;
-  for (let i = 0; i < n; i++) {
-    const a = keyStart[i], count = keyStart[i + 1] - a;
-    const list = lists[i] as unknown[] | undefined;
-    if (list === undefined || list.length === 0) {
-      keyFrames[a] = start;
-      keyMatrices.set(matrices[i], 16 * a);
-      affine(keyMatrices, 16 * a);
-    } else {
-      for (let k = 0; k < count; k++) {
-        const e = readKey(list[k], keyFrames, keyMatrices, a + k, k > 0, version, tally);
-        if (e === null) return null;
-        if (e !== NO_EASE) {
-          eases[a + k] = e;
-          eased = true;
-        }
-      }
+/** Keys per block of KeyArrays (an object with more keys gets a block of its own). */
+const BLOCK = 8192;
+
+/**
+ * Every key read so far in wire layout, in blocks of BLOCK keys (an
+ * object's keys are never split between blocks: packKeys writes them in
+ * place), concatenated into exactly sized arrays once the file is read:
+ * the key count is unknown until then, and growing one array by doubling
+ * would copy and touch twice the memory.
+ */
+class KeyArrays {
+  /** Keys added, in all blocks. */
+  count = 0;
+  /** The current block: key j of the file is at j - base in it. */
+  frames = new Int32Array(0);
+  matrices = new Float64Array(0);
+  data = new Float64Array(0);
+  base = 0;
+  eases: Ease[] = [];
+  eased = false;
+  /** The first key of each object. */
+  private readonly starts: number[] = [];
+  private readonly blocks: { frames: Int32Array; matrices: Float64Array; data: Float64Array; base: number }[] = [];
+  private readonly scratch = new Scratch();
+
+  /** Makes room for an object of n keys at index count (in the current block or a new one). */
+  grow(n: number): void {
+    if (this.count + n - this.base > this.frames.length) {
+      const size = Math.max(n, BLOCK);
+      this.base = this.count;
+      this.frames = new Int32Array(size);
+      this.matrices = new Float64Array(16 * size);
+      this.data = new Float64Array(STRIDE * size);
+      this.blocks.push({ frames: this.frames, matrices: this.matrices, data: this.data, base: this.base });
     }
-    const frames = scratch.frames(keyFrames, a, count);
-    const view = keyData.subarray(STRIDE * a, STRIDE * (a + count));
-    const data = packKeys(view, frames, scratch.matrices(keyMatrices, a, count));
+    this.starts.push(this.count);
+    for (let k = 0; k < n; k++) this.eases.push(NO_EASE);
+    this.count += n;
+  }
+
+  /** Packs the keys of the object whose first key is `a` (the last one added); a is an index into the current block. */
+  pack(a: number): void {
+    const count = this.count - this.base - a;
+    const frames = this.scratch.frames(this.frames, a, count);
+    const view = this.data.subarray(STRIDE * a, STRIDE * (a + count));
+    const data = packKeys(view, frames, this.scratch.matrices(this.matrices, a, count));
     if (data !== view) view.set(data);
   }
-  return { keyStart, keyFrames, keyMatrices, keyEases: eased ? eases : null, keyData };
+
+  /** The wire's key arrays, exactly sized; the objects without keyframes (file key indices) get their key at `start`. */
+  done(objects: number, unkeyed: readonly number[], start: number): Pick<SceneWire, 'keyStart' | 'keyFrames' | 'keyMatrices' | 'keyEases' | 'keyData'> {
+    const n = this.count;
+    const keyStart = new Int32Array(objects + 1);
+    keyStart.set(this.starts);
+    keyStart[objects] = n;
+    const keyFrames = new Int32Array(n), keyMatrices = new Float64Array(16 * n), keyData = new Float64Array(STRIDE * n);
+    this.blocks.forEach((b, i) => {
+      const used = (i + 1 < this.blocks.length ? this.blocks[i + 1].base : n) - b.base;
+      keyFrames.set(b.frames.subarray(0, used), b.base);
+      keyMatrices.set(b.matrices.subarray(0, 16 * used), 16 * b.base);
+      keyData.set(b.data.subarray(0, STRIDE * used), STRIDE * b.base);
+    });
+    for (const k of unkeyed) keyFrames[k] = start;
+    return { keyStart, keyFrames, keyMatrices, keyEases: this.eased ? this.eases : null, keyData };
+  }
+}
+
+/** Reads 16 finite numbers with last row 0 0 0 1 into key j's matrix, stored affine (as Checker.matrix, then a Timeline, would). */
+function readMatrix(m: unknown, out: Float64Array, j: number): boolean {
+  if (!Array.isArray(m) || m.length !== 16) return false;
+  const b = 16 * j;
+  for (let i = 0; i < 16; i++) {
+    const x: unknown = m[i];
+    if (typeof x !== 'number' || !Number.isFinite(x)) return false;
+    out[b + i] = x;
+  }
+  if (out[b + 3] !== 0 || out[b + 7] !== 0 || out[b + 11] !== 0 || out[b + 15] !== 1) return false;
+  affine(out, b);
+  return true;
 }
 
 /**
  * Checks keyframe `o` (written as key j) exactly as sections.ts readKeyframes
  * would accept it, with a frame after key j - 1's when `after`; writes its
- * frame and affine matrix; returns its ease as a Timeline keeps it, or null.
+ * frame and matrix; returns its ease as a Timeline keeps it (undefined when
+ * it has no "ease" field, allowed in version 2 only), or null.
  */
-function readKey(o: unknown, frames: Int32Array, out: Float64Array, j: number, after: boolean, version: number, tally: Tally): Ease | null {
+function readKey(o: unknown, keys: KeyArrays, j: number, after: boolean, tally: Tally): Ease | undefined | null {
   if (!isRaw(o)) return null;
   let fields = 0;
   for (const key in o) {
-    if (key !== 'frame' && key !== 'matrix' && !(key === 'ease' && version >= 2)) return null;
+    if (key !== 'frame' && key !== 'matrix' && key !== 'ease') return null;
     fields++;
   }
   tally.props += fields;
   const frame = o.frame;
   if (typeof frame !== 'number' || !Number.isInteger(frame) || frame > 0x7fffffff || frame < -0x80000000) return null;
-  if (after && !(frame > frames[j - 1])) return null;
-  frames[j] = frame;
-  const m = o.matrix;
-  if (!Array.isArray(m) || m.length !== 16) return null;
-  const b = 16 * j;
-  for (let i = 0; i < 16; i++) {
-    const x: unknown = m[i];
-    if (typeof x !== 'number' || !Number.isFinite(x)) return null;
-    out[b + i] = x;
-  }
-  if (out[b + 3] !== 0 || out[b + 7] !== 0 || out[b + 11] !== 0 || out[b + 15] !== 1) return null;
-  affine(out, b);
-  if (!('ease' in o)) return NO_EASE;
+  if (after && !(frame > keys.frames[j - 1])) return null;
+  keys.frames[j] = frame;
+  if (!readMatrix(o.matrix, keys.matrices, j)) return null;
+  if (!('ease' in o)) return undefined;
   const c = new Checker();
   const ease = readEase(c, tally.json(o.ease), []);
   if (ease === undefined || c.errors.length > 0) return null;

@@ -9,7 +9,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { EASE_PRESETS, MODES } from '../../src/anim';
 import { parseScene } from '../../src/scene';
-import { packScene } from '../../src/scene/packscene';
+import { ScenePacker, packScene } from '../../src/scene/packscene';
 import { parseReply } from '../../src/scene/reply';
 import { fromWire, type SceneWire, toWire } from '../../src/scene/wire';
 import { cases, textOf } from './badfiles';
@@ -102,6 +102,23 @@ describe('packScene (the parse worker fast path)', () => {
     }), { numRuns: 200 });
   });
 
+  it('gives the same wire, or the same giving up, whatever the chunks the text arrives in', () => {
+    const texts = fc.oneof(sceneDoc.map(text), fc.constantFrom(...cases.map(textOf)), sceneDoc.map((d) => text(d).replace('},{', '}{')), sceneDoc.map((d) => text(d).replace(/\]\}$/, ',]}')));
+    fc.assert(fc.property(texts, fc.array(fc.double({ min: 0, max: 1, noNaN: true }), { maxLength: 12 }), (t, cuts) => {
+      const at = [...new Set(cuts.map((x) => Math.floor(x * t.length)))].sort((a, b) => a - b);
+      const p = new ScenePacker();
+      let from = 0;
+      for (const c of [...at, t.length]) {
+        p.push(t.slice(from, c));
+        from = c;
+      }
+      const whole = packScene(t, 'gen.json');
+      const chunked = p.finish('gen.json');
+      expect(chunked === null).toBe(whole === null);
+      if (whole && chunked) expectSame(chunked.wire, whole.wire);
+    }), { numRuns: 300 });
+  });
+
   it('fromWire(parseReply(text)) has the keys of parseScene(text): frames, matrices (-0 last row stored as 0), eases', async () => {
     const d = base();
     d.version = 2;
@@ -155,6 +172,24 @@ describe('packScene (the parse worker fast path)', () => {
       const slow = parseScene(r, 'dup.json');
       expect(slow.ok).toBe(false);
       expect(parseReply(r, 'dup.json').reply).toEqual({ ok: false, errors: slow.ok ? [] : slow.errors });
+    }
+  });
+
+  it('gives up on objects arrays that are not JSON between their elements, or not objects, or twice at the root', () => {
+    const t = JSON.stringify(base());
+    const broken = [
+      t.replace('},{"name":"Arm"', '}{"name":"Arm"'),
+      t.replace('},{"name":"Arm"', '},,{"name":"Arm"'),
+      t.replace('}],"cameras"', '},],"cameras"'),
+      t.replace('"objects":[', '"objects":[,'),
+      t.replace('"objects":[', '"objects":[1,'),
+      t.replace('"objects":[', '"objects":[\u000b'),
+      t.replace('"cameras":', '"objects":[],"cameras":'),
+      t.slice(0, t.indexOf('"cameras"')),
+    ];
+    for (const b of broken) {
+      expect(packScene(b, 'b.json'), b.slice(0, 60)).toBeNull();
+      expect(parseReply(b, 'b.json').reply.ok).toBe(false);
     }
   });
 
