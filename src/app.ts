@@ -14,7 +14,7 @@ import { runAction } from './ui/actions/actions';
 import type { ActionHost, ViewControl } from './ui/actions/host';
 import { FileFeatures } from './ui/files/filefeatures';
 import { DropZone } from './ui/files/files';
-import { DEFAULT_SCENE, type fetchBlob, listExamples } from './ui/files/loader';
+import { DEFAULT_SCENE, type download, listExamples } from './ui/files/loader';
 import type { SceneFiles } from './ui/files/open';
 import { FlyKeys } from './ui/input/fly';
 import { attachKeyboard } from './ui/input/keyboard';
@@ -154,7 +154,7 @@ export class Studio implements ActionHost {
    * default example) and starts the loop. `fetched`: the `?scene=` URL's
    * fetch, when the page entry began it before building the studio.
    */
-  async start(search: string, fetched?: ReturnType<typeof fetchBlob>): Promise<void> {
+  async start(search: string, fetched?: ReturnType<typeof download>): Promise<void> {
     void listExamples().then((list) => this.toolbar.setExamples(list));
     void this.tool.load().then(() => this.requestDraw()); this.inspector.preload(); // pointer half now, inspector fields at idle
     this.keeper = await WorkKeeper.open(this.store, (st) => this.autosaveView.show(st));

@@ -5,12 +5,12 @@
 // Cost: one Studio per page.
 import './styles/studio.css';
 import { Studio } from './app';
-import { fetchBlob } from './ui/files/loader';
+import { download } from './ui/files/loader';
 
 // A `?scene=` file starts downloading now, while the studio builds (a big
 // scene's body takes longer to arrive than the studio takes to start).
 const scene = new URLSearchParams(location.search).get('scene');
-const fetched = scene ? fetchBlob(scene) : undefined;
+const fetched = scene ? download(scene) : undefined;
 
 try {
   const studio = new Studio(document.body);

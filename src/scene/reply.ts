@@ -11,14 +11,18 @@ import { parseScene } from './load';
 import { packScene } from './packscene';
 import { type SceneWire, toWire } from './wire';
 
-/** What the parse worker posts for a text: the packed scene or the errors, and the buffers to transfer. */
-export function parseReply(text: string, name: string): {
+/**
+ * What the parse worker posts for a text: the packed scene or the errors,
+ * and the buffers to transfer. `fast`: false when the caller already tried
+ * the fast path on this text (a stream read by a ScenePacker).
+ */
+export function parseReply(text: string, name: string, fast = true): {
   reply: { ok: true; wire: SceneWire } | { ok: false; errors: SceneError[] };
   transfer: ArrayBuffer[];
 } {
   try {
-    const fast = packScene(text, name);
-    if (fast) return { reply: { ok: true, wire: fast.wire }, transfer: fast.transfer };
+    const packed = fast ? packScene(text, name) : null;
+    if (packed) return { reply: { ok: true, wire: packed.wire }, transfer: packed.transfer };
     const r = parseScene(text, name);
     if (!r.ok) return { reply: { ok: false, errors: r.errors }, transfer: [] };
     const { wire, transfer } = toWire(r.scene);

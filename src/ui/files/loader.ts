@@ -18,18 +18,65 @@ export const DEFAULT_SCENE = 'scenes/robot.json';
 /** Examples known to ship in public/scenes/, used when there is no index. */
 export const KNOWN_EXAMPLES: readonly Example[] = [{ label: 'Robot', url: DEFAULT_SCENE }];
 
+/** A failed fetch's message. */
+export type FetchFailure = { ok: false; message: string };
+
 /** The body at `url` as a Blob (never decoded here), or an error message. */
-export async function fetchBlob(url: string): Promise<{ ok: true; blob: Blob } | { ok: false; message: string }> {
+export async function fetchBlob(url: string): Promise<{ ok: true; blob: Blob } | FetchFailure> {
+  const r = await fetchBody(url);
+  if (!r.ok) return r;
+  try {
+    return { ok: true, blob: await r.response.blob() };
+  } catch (err) {
+    return loadFailure(url, err);
+  }
+}
+
+/**
+ * The response for `url` once its headers are in (the body still
+ * downloading), or fetchBlob's error message for a failed request, an HTTP
+ * error or an HTML page.
+ */
+export async function fetchBody(url: string): Promise<{ ok: true; response: Response } | FetchFailure> {
   try {
     const response = await fetch(url, { cache: 'no-cache' });
     if (!response.ok) return { ok: false, message: `${url}: could not load (HTTP ${response.status} ${response.statusText})` };
     if (/text\/html/i.test(response.headers.get('content-type') ?? '')) {
       return { ok: false, message: `${url}: could not load (the server sent an HTML page, not a scene file; is the address right?)` };
     }
-    return { ok: true, blob: await response.blob() };
+    return { ok: true, response };
   } catch (err) {
-    return { ok: false, message: `${url}: could not load (${err instanceof Error ? err.message : String(err)})` };
+    return loadFailure(url, err);
   }
+}
+
+/** A body downloading: `blob` collects it on the page; `stream` (null when the response has no stream) is a second reading of it. */
+export interface Download {
+  readonly blob: Promise<Blob>;
+  readonly stream: ReadableStream<Uint8Array> | null;
+  /** The Content-Length, NaN when not given. */
+  readonly size: number;
+}
+
+/**
+ * fetchBody, its body then read at once into a Blob, and teed: the other
+ * half (`stream`) buffers until someone reads it or cancels it. Used for the
+ * start scene, fetched before the studio is built: the download never waits
+ * for the page to be ready to read it.
+ */
+export async function download(url: string): Promise<({ ok: true } & Download) | FetchFailure> {
+  const r = await fetchBody(url);
+  if (!r.ok) return r;
+  const body = r.response.body;
+  const [mine, stream] = body ? body.tee() : [null, null];
+  const blob = mine ? new Response(mine).blob() : r.response.blob();
+  blob.catch(() => {}); // reported by whoever awaits it
+  return { ok: true, blob, stream, size: Number(r.response.headers.get('content-length') ?? Number.NaN) };
+}
+
+/** The message for a fetch that failed (also while reading the body). */
+export function loadFailure(url: string, err: unknown): FetchFailure {
+  return { ok: false, message: `${url}: could not load (${err instanceof Error ? err.message : String(err)})` };
 }
 
 /**

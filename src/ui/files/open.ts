@@ -16,7 +16,7 @@ import { formatErrors, parseScene, type Scene, type SceneError } from '../../sce
 import type { InstallOptions, SessionStore } from '../session/store';
 import { sceneFileName } from '../widgets/format';
 import { downloadText } from './files';
-import { baseName, fetchBlob } from './loader';
+import { baseName, download, loadFailure } from './loader';
 import type { ParseOutcome } from './parser';
 
 /** Texts longer than this (in UTF-16 units, about 1 MB) are parsed on the worker by loadTextAsync. */
@@ -60,12 +60,37 @@ export class SceneFiles {
 
   /**
    * Fetches and installs a scene URL; returns the error lines, or null on
-   * success. `fetched`: the fetch of `url` already under way (the start
+   * success. `fetched`: the download of `url` already under way (the start
    * scene's, begun before the studio was built), used instead of a new one.
+   * A big body (or one of unknown size) is parsed on the worker as it
+   * arrives; a small one as a whole, like a file.
    */
-  async loadUrl(url: string, fetched?: ReturnType<typeof fetchBlob>): Promise<string[] | null> {
-    const r = await (fetched ?? fetchBlob(url));
-    return r.ok ? this.loadTextAsync(r.blob, url) : [r.message];
+  async loadUrl(url: string, fetched?: ReturnType<typeof download>): Promise<string[] | null> {
+    const r = await (fetched ?? download(url));
+    if (!r.ok) return [r.message];
+    if (r.stream && !(r.size <= this.workerChars)) return this.loadStream(r.stream, r.blob, url);
+    void r.stream?.cancel().catch(() => {});
+    let blob: Blob;
+    try {
+      blob = await r.blob;
+    } catch (err) {
+      return [loadFailure(url, err).message];
+    }
+    return this.loadTextAsync(blob, url);
+  }
+
+  /** loadTextAsync for a big (or unsized) body still downloading: the worker reads it as it arrives (parser.ts parseSceneStream). */
+  private async loadStream(stream: ReadableStream<Uint8Array>, blob: Promise<Blob>, url: string): Promise<string[] | null> {
+    const generation = ++this.generation;
+    const { parseSceneStream } = await import('./parser');
+    let r: ParseOutcome;
+    try {
+      r = await parseSceneStream(stream, blob, baseName(url));
+    } catch (err) {
+      return [loadFailure(url, err).message]; // the download failed
+    }
+    if (generation !== this.generation) return null;
+    return this.finish(r, r.ok ? r.base : '', url, {});
   }
 
   /** Validates and installs scene text on the main thread, at once; returns the error lines, or null on success. */

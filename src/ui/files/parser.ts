@@ -2,8 +2,9 @@
 // module worker (parse.worker.ts) that validates it with the same parseScene
 // and sends the scene back packed in typed arrays (scene/wire.ts); the
 // timelines are then rebuilt here in slices that yield to the event loop.
-// Small texts, the autosave restore and glTF / XML interchange never come
-// here: they stay on the synchronous main-thread path (open.ts loadText).
+// A URL's body can come here while it downloads (parseSceneStream): the
+// worker reads objects as they arrive. Small texts, the autosave restore
+// and glTF / XML interchange never come here: they stay on the synchronous main-thread path (open.ts loadText).
 // Invariants: the result is the same Scene (or the same errors) parseScene
 // gives for the text; when no worker can run (no Worker, a worker that fails
 // to start or crashes) the text is parsed here by parseScene, so the outcome
@@ -16,8 +17,8 @@ import { fromWire, type SceneWire } from '../../scene/wire';
 /** A message to the worker. */
 export interface ParseRequest {
   readonly id: number;
-  /** The scene text, or a Blob of it (a chosen File, a fetched body) that the worker reads. */
-  readonly text: string | Blob;
+  /** The scene text, or a Blob of it (a chosen File, a fetched body) that the worker reads, or a body still downloading. */
+  readonly text: string | Blob | ReadableStream<Uint8Array>;
   readonly name: string;
 }
 
@@ -69,6 +70,27 @@ export async function parseSceneText(text: string | Blob, name: string): Promise
   return out;
 }
 
+/**
+ * parseSceneText for a body still downloading: `stream` goes to the worker,
+ * which reads the objects as they arrive; `blob` is the same body, collected
+ * on the page (a tee of the download): the autosave's base, and the text
+ * parsed here when no worker can answer (or streams cannot be transferred).
+ */
+export async function parseSceneStream(stream: ReadableStream<Uint8Array>, blob: Promise<Blob>, name: string): Promise<ParseOutcome> {
+  const asked = performance.now();
+  const reply = await ask(stream, name, [stream]);
+  const answered = performance.now();
+  if (reply?.ok && reply.timing) measure('scene-open: worker round trip (post, read while downloading, parse, transfer)', asked, answered, reply.timing);
+  const own = await blob;
+  if (!reply) {
+    void stream.cancel().catch(() => {}); // not transferred: let the tee stop keeping its half
+    return parseSceneText(own, name);
+  }
+  const out = await readReply(reply, yieldToPage, own);
+  measure('scene-open: rebuild on the page (fromWire, in slices)', answered, performance.now());
+  return out;
+}
+
 /** A performance measure (visible in DevTools and to bench/scale.bench.ts); never throws. */
 function measure(name: string, start: number, end: number, detail?: WorkerTiming): void {
   try {
@@ -110,14 +132,19 @@ export function yieldToPage(): Promise<void> {
   });
 }
 
-/** The worker's reply, or null when no worker could answer. */
-function ask(text: string | Blob, name: string): Promise<ParseReply | null> {
+/** The worker's reply, or null when no worker could answer (or the request could not be posted, e.g. a stream where streams cannot be transferred). */
+function ask(text: ParseRequest['text'], name: string, transfer: Transferable[] = []): Promise<ParseReply | null> {
   const w = getWorker();
   if (!w) return Promise.resolve(null);
   const id = nextId++;
   return new Promise((done) => {
     waiting.set(id, done);
-    w.postMessage({ id, text, name } satisfies ParseRequest);
+    try {
+      w.postMessage({ id, text, name } satisfies ParseRequest, transfer);
+    } catch {
+      waiting.delete(id);
+      done(null);
+    }
   });
 }
 
