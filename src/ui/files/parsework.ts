@@ -24,16 +24,16 @@ export async function answer(req: ParseRequest): Promise<{ reply: ParseReply; tr
   let r: ReturnType<typeof parseReply>;
   let t1: number;
   try {
-    if (typeof text === 'string' || text instanceof Blob) {
-      const source = typeof text === 'string' ? text : await text.text();
-      t1 = performance.now();
-      r = parseReply(source, name);
-    } else {
+    if (typeof text !== 'string' && 'getReader' in text) {
       const packer = new ScenePacker();
       const source = await readStream(text, packer);
       t1 = performance.now();
       const fast = packer.finish(name);
       r = fast ? { reply: { ok: true, wire: fast.wire }, transfer: fast.transfer } : parseReply(source, name, false);
+    } else {
+      const source = typeof text === 'string' ? text : await text.text();
+      t1 = performance.now();
+      r = parseReply(source, name);
     }
   } catch (err) {
     return { reply: { id, ok: false, errors: [{ path: '(root)', message: `could not be read (${err instanceof Error ? err.message : String(err)})` }] }, transfer: [] };

@@ -116,3 +116,71 @@ describe('sync and worker loads', () => {
     expect(b.store.source).toBe('first.json');
   });
 });
+
+/** A fetch answering every URL with `text` in chunks of `size` bytes (the stream errors after `failAfter` chunks when given). */
+function serve(text: string, size: number, failAfter?: number): () => void {
+  const bytes = new TextEncoder().encode(text);
+  const g2 = globalThis as { fetch: typeof fetch };
+  const was = g2.fetch;
+  g2.fetch = (async () => {
+    let at = 0, sent = 0;
+    const body = new ReadableStream<Uint8Array>({
+      pull(c) {
+        if (failAfter !== undefined && sent++ >= failAfter) return c.error(new Error('the connection was reset'));
+        if (at >= bytes.length) return c.close();
+        c.enqueue(bytes.slice(at, (at += size)));
+      },
+    });
+    return new Response(body, { headers: { 'content-type': 'application/json' } });
+  }) as typeof fetch;
+  return () => {
+    g2.fetch = was;
+  };
+}
+
+describe('URL loads parsed while downloading', () => {
+  it('install the scene a main-thread load gives, with the body as the autosave Blob', async () => {
+    const text = JSON.stringify({ ...base(), name: 'Streamed' });
+    const a = files(false), b = files(true);
+    const loads: (string | Blob | undefined)[] = [];
+    b.store.changed.subscribe((c) => loads.push(c.text));
+    expect(a.files.loadText(text, 'scenes/s.json')).toBeNull();
+    const done = serve(text, 37);
+    try {
+      const before = FakeWorker.messages;
+      expect(await b.files.loadUrl('scenes/s.json')).toBeNull();
+      expect(FakeWorker.messages).toBe(before + 1);
+    } finally {
+      done();
+    }
+    expect(serializeScene(b.store.session!.scene)).toBe(serializeScene(a.store.session!.scene));
+    expect(b.store.session!.scene.objects.map((o) => o.timeline.keys())).toEqual(a.store.session!.scene.objects.map((o) => o.timeline.keys()));
+    expect(await (loads.at(-1) as Blob).text()).toBe(text);
+  });
+
+  for (const c of cases) {
+    it(`report the same lines: ${c.name}`, async () => {
+      const b = files(true);
+      b.files.loadText(JSON.stringify(base()), 'first.json');
+      const done = serve(textOf(c), 23);
+      try {
+        expect(await b.files.loadUrl(`scenes/${F}`)).toEqual(c.expect);
+      } finally {
+        done();
+      }
+      expect(b.store.source).toBe('first.json');
+    });
+  }
+
+  it('report a download that fails half way as a load failure naming the URL, and keep the scene', async () => {
+    const b = files(true);
+    b.files.loadText(JSON.stringify(base()), 'first.json');
+    const done = serve(JSON.stringify(base()), 50, 3);
+    try {
+      expect(await b.files.loadUrl('scenes/cut.json')).toEqual(['scenes/cut.json: could not load (the connection was reset)']);
+    } finally {
+      done();
+    }
+    expect(b.store.source).toBe('first.json');
+  });
+});
