@@ -155,12 +155,13 @@ export class Studio implements ActionHost {
    * fetch, when the page entry began it before building the studio.
    */
   async start(search: string, fetched?: ReturnType<typeof download>): Promise<void> {
+    const url = new URLSearchParams(search).get('scene');
+    const prepared = url ? this.files.prepareUrl(url, fetched) : undefined; // a big body parses while the rest starts
     void listExamples().then((list) => this.toolbar.setExamples(list));
     void this.tool.load().then(() => this.requestDraw()); this.inspector.preload(); // pointer half now, inspector fields at idle
     this.keeper = await WorkKeeper.open(this.store, (st) => this.autosaveView.show(st));
-    const url = new URLSearchParams(search).get('scene');
     const errors: string[] = [];
-    if (url) errors.push(...(await this.files.loadUrl(url, fetched)) ?? []);
+    if (url) errors.push(...(await this.files.loadUrl(url, prepared)) ?? []);
     else {
       const r = await this.keeper.restore((text, name) => this.files.parseOffPage(text, name)); // big bases parse on the worker
       if (r.kind === 'restored') this.status.show([r.message, ...r.warnings].join(' '), 6000);

@@ -16,7 +16,7 @@ import { formatErrors, parseScene, type Scene, type SceneError } from '../../sce
 import type { InstallOptions, SessionStore } from '../session/store';
 import { sceneFileName } from '../widgets/format';
 import { downloadText } from './files';
-import { baseName, download, loadFailure } from './loader';
+import { type FetchFailure, baseName, download, loadFailure } from './loader';
 import type { ParseOutcome } from './parser';
 
 /** Texts longer than this (in UTF-16 units, about 1 MB) are parsed on the worker by loadTextAsync. */
@@ -29,6 +29,9 @@ export interface FileMessages {
   /** Shows a transient confirmation. */
   status(message: string, ms?: number): void;
 }
+
+/** A URL being loaded (SceneFiles.prepareUrl): a failure, or its body and, for a big one, its parse under way. */
+export type PreparedUrl = FetchFailure | { ok: true; blob: Promise<Blob>; parsed: Promise<ParseOutcome> | null };
 
 /** Loads into and saves out of a session store. */
 export class SceneFiles {
@@ -59,36 +62,37 @@ export class SceneFiles {
   }
 
   /**
-   * Fetches and installs a scene URL; returns the error lines, or null on
-   * success. `fetched`: the download of `url` already under way (the start
-   * scene's, begun before the studio was built), used instead of a new one.
-   * A big body (or one of unknown size) is parsed on the worker as it
-   * arrives; a small one as a whole, like a file.
+   * Starts loading a URL without installing anything: `fetched` is its
+   * download already under way (the start scene's, begun before the studio
+   * was built), else a new one. A big body (or one of unknown size) starts
+   * parsing on the worker at once, as it arrives; a small one waits for
+   * loadUrl, to be read as a whole like a file.
    */
-  async loadUrl(url: string, fetched?: ReturnType<typeof download>): Promise<string[] | null> {
+  async prepareUrl(url: string, fetched?: ReturnType<typeof download>): Promise<PreparedUrl> {
     const r = await (fetched ?? download(url));
-    if (!r.ok) return [r.message];
-    if (r.stream && !(r.size <= this.workerChars)) return this.loadStream(r.stream, r.blob, url);
-    void r.stream?.cancel().catch(() => {});
-    let blob: Blob;
-    try {
-      blob = await r.blob;
-    } catch (err) {
-      return [loadFailure(url, err).message];
+    if (!r.ok) return r;
+    if (r.stream && !(r.size <= this.workerChars)) {
+      const stream = r.stream;
+      const parsed = import('./parser').then((p) => p.parseSceneStream(stream, r.blob, baseName(url)));
+      parsed.catch(() => {}); // reported by loadUrl
+      return { ok: true, blob: r.blob, parsed };
     }
-    return this.loadTextAsync(blob, url);
+    void r.stream?.cancel().catch(() => {});
+    return { ok: true, blob: r.blob, parsed: null };
   }
 
-  /** loadTextAsync for a big (or unsized) body still downloading: the worker reads it as it arrives (parser.ts parseSceneStream). */
-  private async loadStream(stream: ReadableStream<Uint8Array>, blob: Promise<Blob>, url: string): Promise<string[] | null> {
-    const generation = ++this.generation;
-    const { parseSceneStream } = await import('./parser');
-    let r: ParseOutcome;
+  /** Fetches (or takes a prepareUrl's `prepared`) and installs a scene URL; returns the error lines, or null on success. */
+  async loadUrl(url: string, prepared?: Promise<PreparedUrl>): Promise<string[] | null> {
+    const p = await (prepared ?? this.prepareUrl(url));
+    if (!p.ok) return [p.message];
+    const generation = p.parsed ? ++this.generation : 0;
+    let r: ParseOutcome | Blob;
     try {
-      r = await parseSceneStream(stream, blob, baseName(url));
+      r = await (p.parsed ?? p.blob);
     } catch (err) {
       return [loadFailure(url, err).message]; // the download failed
     }
+    if (r instanceof Blob) return this.loadTextAsync(r, url);
     if (generation !== this.generation) return null;
     return this.finish(r, r.ok ? r.base : '', url, {});
   }
