@@ -24,7 +24,7 @@ import { Checker } from './check';
 import type { Json, JsonObject } from './json';
 import { ObjectSplitter } from './objectsplit';
 import { checkRoot, objectFields, withObjects } from './load';
-import type { SceneWire, WireObject } from './wire';
+import { type KeyBlock, type SceneWire, type WireObject, wireTransfer } from './wire';
 import { readEase } from './timing';
 
 /** What JSON.parse returns for an object. */
@@ -94,13 +94,12 @@ export class ScenePacker {
     const n = unkeyed ? 1 : (list as unknown[]).length;
     keys.grow(n);
     const first = keys.count - n; // in the file
-    const a = first - keys.base; // in the block
     if (unkeyed) {
-      if (!readMatrix(o.matrix, keys.matrices, a)) return this.split.fail();
+      if (!readMatrix(o.matrix, keys.matrices, first - keys.base)) return this.split.fail();
       this.unkeyed.push(first);
     } else {
       for (let k = 0; k < n; k++) {
-        const e = readKey((list as unknown[])[k], keys, a + k, k > 0, tally);
+        const e = readKey((list as unknown[])[k], keys, first + k, k > 0, tally);
         if (e === null) return this.split.fail();
         if (e === undefined) continue;
         this.easeField = true;
@@ -110,7 +109,7 @@ export class ScenePacker {
         }
       }
     }
-    keys.pack(a);
+    keys.pack(first);
   }
 
   private end(fileName: string): Packed | null {
@@ -131,7 +130,7 @@ export class ScenePacker {
     const keys = this.keys.done(this.objects.length, this.unkeyed, parts.timeline.start);
     const objects: WireObject[] = parts.objects.map(objectFields);
     const wire: SceneWire = { scene: withObjects(parts, objects), ...keys };
-    return { wire, transfer: [keys.keyStart.buffer, keys.keyFrames.buffer, keys.keyMatrices.buffer, keys.keyData.buffer] as ArrayBuffer[] };
+    return { wire, transfer: wireTransfer(wire) };
   }
 }
 
@@ -178,17 +177,19 @@ class Tally {
 const BLOCK = 8192;
 
 /**
- * Every key read so far in wire layout, in blocks of BLOCK keys (an
+ * Every key read so far in wire layout: frames in one array that grows
+ * (doubling), matrices and packed data in blocks of BLOCK keys (an
  * object's keys are never split between blocks: packKeys writes them in
- * place), concatenated into exactly sized arrays once the file is read:
- * the key count is unknown until then, and growing one array by doubling
- * would copy and touch twice the memory.
+ * place) that the wire carries as they are: the key count is unknown until
+ * the file is read, and copying blocks into one array would touch all that
+ * memory once more.
  */
 class KeyArrays {
   /** Keys added, in all blocks. */
   count = 0;
+  /** Every key's frame (file index; grows). */
+  frames = new Int32Array(1024);
   /** The current block: key j of the file is at j - base in it. */
-  frames = new Int32Array(0);
   matrices = new Float64Array(0);
   data = new Float64Array(0);
   base = 0;
@@ -196,48 +197,52 @@ class KeyArrays {
   eased = false;
   /** The first key of each object. */
   private readonly starts: number[] = [];
-  private readonly blocks: { frames: Int32Array; matrices: Float64Array; data: Float64Array; base: number }[] = [];
+  private readonly blocks: { first: number; matrices: Float64Array; data: Float64Array }[] = [];
   private readonly scratch = new Scratch();
 
   /** Makes room for an object of n keys at index count (in the current block or a new one). */
   grow(n: number): void {
-    if (this.count + n - this.base > this.frames.length) {
+    const need = this.count + n;
+    if (need > this.frames.length) {
+      const frames = new Int32Array(Math.max(need, 2 * this.frames.length));
+      frames.set(this.frames);
+      this.frames = frames;
+    }
+    if (need - this.base > this.matrices.length / 16) {
       const size = Math.max(n, BLOCK);
       this.base = this.count;
-      this.frames = new Int32Array(size);
       this.matrices = new Float64Array(16 * size);
       this.data = new Float64Array(STRIDE * size);
-      this.blocks.push({ frames: this.frames, matrices: this.matrices, data: this.data, base: this.base });
+      this.blocks.push({ first: this.base, matrices: this.matrices, data: this.data });
     }
     this.starts.push(this.count);
     for (let k = 0; k < n; k++) this.eases.push(NO_EASE);
-    this.count += n;
+    this.count = need;
   }
 
-  /** Packs the keys of the object whose first key is `a` (the last one added); a is an index into the current block. */
-  pack(a: number): void {
-    const count = this.count - this.base - a;
-    const frames = this.scratch.frames(this.frames, a, count);
+  /** Packs the keys of the object whose first key is `first` (the last one added). */
+  pack(first: number): void {
+    const count = this.count - first, a = first - this.base;
+    const frames = this.scratch.frames(this.frames, first, count);
     const view = this.data.subarray(STRIDE * a, STRIDE * (a + count));
     const data = packKeys(view, frames, this.scratch.matrices(this.matrices, a, count));
     if (data !== view) view.set(data);
   }
 
-  /** The wire's key arrays, exactly sized; the objects without keyframes (file key indices) get their key at `start`. */
-  done(objects: number, unkeyed: readonly number[], start: number): Pick<SceneWire, 'keyStart' | 'keyFrames' | 'keyMatrices' | 'keyEases' | 'keyData'> {
+  /** The wire's key arrays; the objects without keyframes (file key indices) get their key at `start`. */
+  done(objects: number, unkeyed: readonly number[], start: number): Pick<SceneWire, 'keyStart' | 'keyFrames' | 'keyEases' | 'keyBlocks'> {
     const n = this.count;
     const keyStart = new Int32Array(objects + 1);
     keyStart.set(this.starts);
     keyStart[objects] = n;
-    const keyFrames = new Int32Array(n), keyMatrices = new Float64Array(16 * n), keyData = new Float64Array(STRIDE * n);
-    this.blocks.forEach((b, i) => {
-      const used = (i + 1 < this.blocks.length ? this.blocks[i + 1].base : n) - b.base;
-      keyFrames.set(b.frames.subarray(0, used), b.base);
-      keyMatrices.set(b.matrices.subarray(0, 16 * used), 16 * b.base);
-      keyData.set(b.data.subarray(0, STRIDE * used), STRIDE * b.base);
-    });
+    const keyFrames = this.frames.slice(0, n);
     for (const k of unkeyed) keyFrames[k] = start;
-    return { keyStart, keyFrames, keyMatrices, keyEases: this.eased ? this.eases : null, keyData };
+    const keyBlocks: KeyBlock[] = this.blocks.map((b, i) => {
+      const count = (i + 1 < this.blocks.length ? this.blocks[i + 1].first : n) - b.first;
+      if (i + 1 < this.blocks.length) return { ...b, count };
+      return { first: b.first, count, matrices: b.matrices.slice(0, 16 * count), data: b.data.slice(0, STRIDE * count) }; // the last block trimmed: a small file sends no spare room
+    });
+    return { keyStart, keyFrames, keyEases: this.eased ? this.eases : null, keyBlocks };
   }
 }
 
@@ -256,7 +261,7 @@ function readMatrix(m: unknown, out: Float64Array, j: number): boolean {
 }
 
 /**
- * Checks keyframe `o` (written as key j) exactly as sections.ts readKeyframes
+ * Checks keyframe `o` (written as key j of the file) exactly as sections.ts readKeyframes
  * would accept it, with a frame after key j - 1's when `after`; writes its
  * frame and matrix; returns its ease as a Timeline keeps it (undefined when
  * it has no "ease" field, allowed in version 2 only), or null.
@@ -273,7 +278,7 @@ function readKey(o: unknown, keys: KeyArrays, j: number, after: boolean, tally: 
   if (typeof frame !== 'number' || !Number.isInteger(frame) || frame > 0x7fffffff || frame < -0x80000000) return null;
   if (after && !(frame > keys.frames[j - 1])) return null;
   keys.frames[j] = frame;
-  if (!readMatrix(o.matrix, keys.matrices, j)) return null;
+  if (!readMatrix(o.matrix, keys.matrices, j - keys.base)) return null;
   if (!('ease' in o)) return undefined;
   const c = new Checker();
   const ease = readEase(c, tally.json(o.ease), []);

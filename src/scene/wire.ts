@@ -16,18 +16,37 @@ import type { Scene, SceneObject } from './model';
 /** An object without its timeline (which travels in the wire's arrays). */
 export type WireObject = Omit<SceneObject, 'timeline'>;
 
+/**
+ * Keys first .. first + count - 1, each key's matrix and packed data: the
+ * sender may split the keys into several blocks (the parse worker fills
+ * blocks as a file arrives), never an object's keys.
+ */
+export interface KeyBlock {
+  readonly first: number;
+  readonly count: number;
+  /** 16 numbers per key, column-major (key k at 16 * (k - first)). */
+  readonly matrices: Float64Array;
+  /** Every key's packed data (anim/keys.ts layout, STRIDE numbers per key), computed by the sender. */
+  readonly data: Float64Array;
+}
+
 /** A Scene with every timeline packed into typed arrays. */
 export interface SceneWire {
   readonly scene: Omit<Scene, 'objects'> & { objects: WireObject[] };
   /** Object i's keys are keyStart[i] .. keyStart[i + 1] - 1. */
   readonly keyStart: Int32Array;
   readonly keyFrames: Int32Array;
-  /** 16 numbers per key, column-major. */
-  readonly keyMatrices: Float64Array;
   /** Every key's ease, or null when every key is linear (the common case costs nothing). */
   readonly keyEases: Ease[] | null;
-  /** Every key's packed data (anim/keys.ts layout, STRIDE numbers per key), computed by the sender. */
-  readonly keyData: Float64Array;
+  /** The keys' matrices and packed data, blocks in key order covering every key. */
+  readonly keyBlocks: KeyBlock[];
+}
+
+/** The buffers of a wire to hand to postMessage. */
+export function wireTransfer(wire: SceneWire): ArrayBuffer[] {
+  const out = [wire.keyStart.buffer, wire.keyFrames.buffer];
+  for (const b of wire.keyBlocks) out.push(b.matrices.buffer, b.data.buffer);
+  return out as ArrayBuffer[];
 }
 
 /** Packs a scene; `transfer` lists the buffers to hand to postMessage. */
@@ -54,8 +73,8 @@ export function toWire(scene: Scene): { wire: SceneWire; transfer: ArrayBuffer[]
       k++;
     }
   }
-  const wire: SceneWire = { scene: { ...scene, objects }, keyStart, keyFrames, keyMatrices, keyEases, keyData };
-  return { wire, transfer: [keyStart.buffer, keyFrames.buffer, keyMatrices.buffer, keyData.buffer] as ArrayBuffer[] };
+  const wire: SceneWire = { scene: { ...scene, objects }, keyStart, keyFrames, keyEases, keyBlocks: [{ first: 0, count: total, matrices: keyMatrices, data: keyData }] };
+  return { wire, transfer: wireTransfer(wire) };
 }
 
 /**
@@ -65,23 +84,26 @@ export function toWire(scene: Scene): { wire: SceneWire; transfer: ArrayBuffer[]
  * copied or decomposed again here.
  */
 export async function fromWire(wire: SceneWire, pause: () => Promise<void>, slice = 500): Promise<Scene> {
-  const { keyStart, keyFrames, keyMatrices, keyEases, keyData } = wire;
+  const { keyStart, keyFrames, keyEases, keyBlocks } = wire;
   const objects = wire.scene.objects;
   const out: SceneObject[] = new Array(objects.length);
+  let block = 0;
   for (let first = 0; first < objects.length; first += slice) {
     if (first > 0) await pause();
     const last = Math.min(objects.length, first + slice);
     for (let i = first; i < last; i++) {
       const a = keyStart[i], b = keyStart[i + 1];
+      while (a >= keyBlocks[block].first + keyBlocks[block].count) block++;
+      const { matrices: m, data, first: base } = keyBlocks[block];
       const frames: number[] = new Array(b - a);
       const matrices: Float64Array[] = new Array(b - a);
       const eases: Ease[] = new Array(b - a);
       for (let k = a; k < b; k++) {
         frames[k - a] = keyFrames[k];
-        matrices[k - a] = keyMatrices.subarray(16 * k, 16 * k + 16);
+        matrices[k - a] = m.subarray(16 * (k - base), 16 * (k - base) + 16);
         eases[k - a] = keyEases ? keyEases[k] : 'linear';
       }
-      out[i] = { ...objects[i], timeline: Timeline.adopt(frames, matrices, eases, keyData.subarray(STRIDE * a, STRIDE * b)) };
+      out[i] = { ...objects[i], timeline: Timeline.adopt(frames, matrices, eases, data.subarray(STRIDE * (a - base), STRIDE * (b - base))) };
     }
   }
   return { ...wire.scene, objects: out };

@@ -12,6 +12,7 @@ import { parseScene } from '../../src/scene';
 import { ScenePacker, packScene } from '../../src/scene/packscene';
 import { parseReply } from '../../src/scene/reply';
 import { fromWire, type SceneWire, toWire } from '../../src/scene/wire';
+import { STRIDE } from '../../src/anim/keys';
 import { cases, textOf } from './badfiles';
 import { I, base, tr } from './fixtures';
 
@@ -78,12 +79,28 @@ function strings(v: unknown): string[] {
 
 const bytes = (a: ArrayBufferView) => new Uint8Array(a.buffer, a.byteOffset, a.byteLength);
 
+/** The bytes of every key's matrix or packed data, the wire's blocks joined (each block's keys only, in order, covering every key). */
+function joined(w: SceneWire, field: 'matrices' | 'data'): Uint8Array {
+  const per = field === 'matrices' ? 16 : STRIDE;
+  const out = new Uint8Array(8 * per * w.keyFrames.length);
+  let next = 0;
+  for (const b of w.keyBlocks) {
+    expect(b.first).toBe(next);
+    out.set(bytes(b[field].subarray(0, per * b.count)), 8 * per * next);
+    next += b.count;
+  }
+  expect(next).toBe(w.keyFrames.length);
+  return out;
+}
+
 /** The two wires hold the same scene and the same keys, bit for bit, fields in the same order. */
 function expectSame(fast: SceneWire, slow: SceneWire): void {
   expect(fast.scene).toEqual(slow.scene);
   expect(Object.keys(fast.scene)).toEqual(Object.keys(slow.scene));
   fast.scene.objects.forEach((o, i) => expect(Object.keys(o)).toEqual(Object.keys(slow.scene.objects[i])));
-  for (const k of ['keyStart', 'keyFrames', 'keyMatrices', 'keyData'] as const) expect(bytes(fast[k])).toEqual(bytes(slow[k]));
+  for (const k of ['keyStart', 'keyFrames'] as const) expect(bytes(fast[k])).toEqual(bytes(slow[k]));
+  expect(joined(fast, 'matrices')).toEqual(joined(slow, 'matrices'));
+  expect(joined(fast, 'data')).toEqual(joined(slow, 'data'));
   expect(fast.keyEases).toEqual(slow.keyEases);
 }
 
@@ -117,6 +134,31 @@ describe('packScene (the parse worker fast path)', () => {
       expect(chunked === null).toBe(whole === null);
       if (whole && chunked) expectSame(chunked.wire, whole.wire);
     }), { numRuns: 300 });
+  });
+
+  it('splits keys into blocks without splitting an object, and the page rebuilds the same timelines', async () => {
+    const d = base();
+    d.objects = Array.from({ length: 1500 }, (_, i) => ({
+      name: `o${i}`, parent: null, mesh: 'Cube', matrix: tr(i, 0, 0),
+      ...(i % 97 === 0 ? {} : { keyframes: Array.from({ length: 7 }, (_, k) => ({ frame: 3 * k, matrix: tr(i, k * k, -k) })) }),
+    }));
+    const t = JSON.stringify(d);
+    const fast = packScene(t, 'big.json');
+    expect(fast).not.toBeNull();
+    expect(fast!.wire.keyBlocks.length).toBe(2);
+    const [one, two] = fast!.wire.keyBlocks;
+    expect(fast!.wire.keyStart).toContain(two.first); // the second block starts at an object's first key
+    expect(one.count).toBeLessThanOrEqual(8192);
+    expect(fast!.transfer.length).toBe(6);
+    expectSame(fast!.wire, reference(t));
+    const r = parseScene(t, 'big.json');
+    if (!r.ok) throw new Error('invalid');
+    const back = await fromWire(structuredClone(fast!.wire, { transfer: fast!.transfer }), async () => {});
+    const x = new Float64Array(16), y = new Float64Array(16);
+    for (const i of [0, 1169, 1170, 1171, 1499]) {
+      expect(back.objects[i].timeline.keys()).toEqual(r.scene.objects[i].timeline.keys());
+      for (let f = -1; f < 20; f += 0.9) expect(back.objects[i].timeline.evaluate(y, f, 'catmull-rom')).toEqual(r.scene.objects[i].timeline.evaluate(x, f, 'catmull-rom'));
+    }
   });
 
   it('fromWire(parseReply(text)) has the keys of parseScene(text): frames, matrices (-0 last row stored as 0), eases', async () => {

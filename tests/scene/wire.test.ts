@@ -33,7 +33,7 @@ describe('scene wire', () => {
     expect(serializeScene(back)).toBe(serializeScene(r.scene));
     expect(back.objects[0].timeline.easeAt(30)).toEqual([0.1, -0.5, 0.9, 1.5]);
     expect(back.objects[0].timeline.easeAt(0)).toBe('ease-in');
-    expect(Array.from(wire.keyMatrices.subarray(16, 32))).toEqual(m(1, 2));
+    expect(Array.from(wire.keyBlocks[0].matrices.subarray(16, 32))).toEqual(m(1, 2));
     expect(Array.from(back.objects[0].timeline.matrixAt(10)!)).toEqual(m(1, 2));
     expect(Array.from(back.objects[1].matrix)).toEqual(m(5));
     expect(back.objects[1].parent).toBe('A');
