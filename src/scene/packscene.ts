@@ -1,22 +1,26 @@
 // The fast path of the parse worker: scene text -> the packed wire
 // (wire.ts) directly, for a file that is valid, with no Timeline built and
-// no key matrix copied more than once. The engine's JSON.parse reads the
-// text; everything but the objects' keyframes is handed, as Json (Maps),
-// to the validator parseScene uses (load.ts checkRoot); the keyframes are
-// checked and written straight into the wire's typed arrays, each object's
-// keys packed in place (anim/keys.ts packKeys on a view of keyData).
+// no key matrix copied more than once; the text may arrive in chunks
+// (ScenePacker.push), each object read as soon as its text is complete
+// (objectsplit.ts), so a download and its parse overlap. The engine's
+// JSON.parse reads each object and, at the end, the rest of the file;
+// everything but the objects' keyframes is handed, as Json (Maps), to the
+// validator parseScene uses (load.ts checkRoot); the keyframes are checked
+// and written straight into the wire's key blocks, each object's keys packed
+// in place (anim/keys.ts packKeys on a view of its block).
 // Invariants: returns null whenever the file might not be valid or might not
 // be read exactly as parseScene reads it (then the caller runs parseScene,
-// whose errors stay the only ones ever reported); otherwise the wire equals
-// toWire(parseScene(text).scene) bit for bit. It gives up (null) on: text
-// JSON.parse refuses; a repeated key (JSON.parse keeps the last silently;
-// found by counting ':' in the text against the properties plus the colons
-// inside strings of the parsed tree, exact when no string can hold an
-// escaped colon: so in a text with a backslash any string holding a colon
-// makes it give up); any problem the validator records, any keyframe that is not
-// exactly what parseScene accepts, keyframes out of frame order (valid, but
-// parseScene's sorting is left to parseScene), or anything thrown.
-// Cost: one JSON.parse, one pass over the parsed tree, one polar
+// whose errors stay the only ones ever reported); otherwise the wire holds
+// what toWire(parseScene(text).scene) holds, bit for bit, whatever the
+// chunks. It gives up (null) on: text JSON.parse refuses; a repeated key
+// (JSON.parse keeps the last silently; found by counting ':' in the text
+// against the properties plus the colons inside strings of the parsed tree,
+// exact when no string can hold an escaped colon: so in a text with a
+// backslash any string holding a colon makes it give up); any problem the
+// validator records; any keyframe that is not exactly what parseScene
+// accepts; keyframes out of frame order (valid, but parseScene's sorting is
+// left to parseScene); an "ease" in a version 1 file; anything thrown.
+// Cost: one pass over the text, JSON.parse per object, one polar
 // decomposition per key; allocations per object, none per key.
 import { STRIDE, packKeys } from '../anim/keys';
 import { type Ease, toEase } from '../anim/ease';

@@ -1,6 +1,7 @@
 // A parsed scene in a form that crosses a worker boundary cheaply: every
-// key's frame and matrix packed into a few typed arrays (transferred, not
-// copied), the rest as small plain records (structured-cloned). The scene
+// key's frame, matrix and packed data in a few typed arrays (the matrices
+// and data in blocks of whole objects; transferred, not copied), the rest
+// as small plain records (structured-cloned). The scene
 // parse worker sends it; the page rebuilds the Scene, timelines in slices.
 // Invariants: fromWire(toWire(s)) holds the same keys (eases included), fields
 // and order as s;
