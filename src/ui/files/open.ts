@@ -16,7 +16,7 @@ import { formatErrors, parseScene, type Scene, type SceneError } from '../../sce
 import type { InstallOptions, SessionStore } from '../session/store';
 import { sceneFileName } from '../widgets/format';
 import { downloadText } from './files';
-import { baseName, fetchBlob } from './loader';
+import { type FetchFailure, baseName, download, loadFailure } from './loader';
 import type { ParseOutcome } from './parser';
 
 /** Texts longer than this (in UTF-16 units, about 1 MB) are parsed on the worker by loadTextAsync. */
@@ -29,6 +29,9 @@ export interface FileMessages {
   /** Shows a transient confirmation. */
   status(message: string, ms?: number): void;
 }
+
+/** A URL being loaded (SceneFiles.prepareUrl): a failure, or its body and, for a big one, its parse under way. */
+export type PreparedUrl = FetchFailure | { ok: true; blob: Promise<Blob>; parsed: Promise<ParseOutcome> | null };
 
 /** Loads into and saves out of a session store. */
 export class SceneFiles {
@@ -58,10 +61,40 @@ export class SceneFiles {
     this.report(await this.loadUrl(url), url);
   }
 
-  /** Fetches and installs a scene URL; returns the error lines, or null on success. */
-  async loadUrl(url: string): Promise<string[] | null> {
-    const r = await fetchBlob(url);
-    return r.ok ? this.loadTextAsync(r.blob, url) : [r.message];
+  /**
+   * Starts loading a URL without installing anything: `fetched` is its
+   * download already under way (the start scene's, begun before the studio
+   * was built), else a new one. A big body (or one of unknown size) starts
+   * parsing on the worker at once, as it arrives; a small one waits for
+   * loadUrl, to be read as a whole like a file.
+   */
+  async prepareUrl(url: string, fetched?: ReturnType<typeof download>): Promise<PreparedUrl> {
+    const r = await (fetched ?? download(url));
+    if (!r.ok) return r;
+    if (r.stream && !(r.size <= this.workerChars)) {
+      const stream = r.stream;
+      const parsed = import('./parser').then((p) => p.parseSceneStream(stream, r.blob, baseName(url)));
+      parsed.catch(() => {}); // reported by loadUrl
+      return { ok: true, blob: r.blob, parsed };
+    }
+    void r.stream?.cancel().catch(() => {});
+    return { ok: true, blob: r.blob, parsed: null };
+  }
+
+  /** Fetches (or takes a prepareUrl's `prepared`) and installs a scene URL; returns the error lines, or null on success. */
+  async loadUrl(url: string, prepared?: Promise<PreparedUrl>): Promise<string[] | null> {
+    const p = await (prepared ?? this.prepareUrl(url));
+    if (!p.ok) return [p.message];
+    const generation = p.parsed ? ++this.generation : 0;
+    let r: ParseOutcome | Blob;
+    try {
+      r = await (p.parsed ?? p.blob);
+    } catch (err) {
+      return [loadFailure(url, err).message]; // the download failed
+    }
+    if (r instanceof Blob) return this.loadTextAsync(r, url);
+    if (generation !== this.generation) return null;
+    return this.finish(r, r.ok ? r.base : '', url, {});
   }
 
   /** Validates and installs scene text on the main thread, at once; returns the error lines, or null on success. */
