@@ -107,12 +107,22 @@ describe('bezierSolve and bezierEase', () => {
     }
   });
 
-  it('is monotone in u for a monotone curve (y1, y2 in [0, 1])', () => {
+  it('is monotone in u for a monotone curve (y1, y2 in [0, 1]), up to the rounding of a flat x', () => {
     fc.assert(fc.property(monotoneCurve, unit, unit, ([x1, y1, x2, y2], a, b) => {
       const c = coefficients(x1, y1, x2, y2);
       const [u0, u1] = a <= b ? [a, b] : [b, a];
-      expect(bezierEase(c, 0, u0)).toBeLessThanOrEqual(bezierEase(c, 0, u1) + 1e-10);
+      // Where x is flat (x2 = 1 near u = 1, say) rounding in x moves y by up to |dy/du|·1e-15: tolerance() allows it.
+      const rounding = (u: number) => tolerance(x1, y1, x2, y2, u) - 1e-9;
+      expect(bezierEase(c, 0, u0)).toBeLessThanOrEqual(bezierEase(c, 0, u1) + 1e-10 + rounding(u0) + rounding(u1));
     }), { numRuns: 2000 });
+  });
+
+  it('monotone within rounding at a flat end: the case fast-check once found (x2 = 1, u a few ulps below 1)', () => {
+    const [x1, y1, x2, y2, u0, u1] = [0.9646692531950163, 0.4989062740928057, 1, 0.1177486777853913, 0.9999999999999998, 0.9999999999999999];
+    const c = coefficients(x1, y1, x2, y2);
+    const drop = bezierEase(c, 0, u0) - bezierEase(c, 0, u1);
+    expect(drop).toBeGreaterThan(1e-10); // a real rounding effect, not a test artefact
+    expect(drop).toBeLessThan(tolerance(x1, y1, x2, y2, u0) + tolerance(x1, y1, x2, y2, u1));
   });
 
   it('endpoints are exact, and inputs beyond them clamp', () => {
