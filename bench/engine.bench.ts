@@ -75,12 +75,14 @@ function keyInput(m: Float64Array, p: Pose, k: number, ease: Ease) {
 
 /**
  * The linear scene and the eased scene (the same poses), their timelines
- * built interleaved, object by object: built one scene after the other,
- * whichever came first got the better heap placement and ran ~10% faster
- * even in step mode, which ignores eases (so step's eased / linear is the
- * control: it reads 1.0 within noise).
+ * built interleaved, object by object, so that neither gets the better heap
+ * placement: built one after the other, the first ran up to ~10% faster in
+ * some runs even in step mode, which ignores eases. Step's eased / linear is
+ * the control (1.0 if placement and noise are even); on this 2-core VM it
+ * has read 0.94-1.14 between runs. The plain rows and the three.js ratio
+ * come from a linear scene built on its own, as the studio builds one.
  */
-function buildEngines(all: Pose[][]): [Engine, Engine] {
+function buildPair(all: Pose[][]): [Engine, Engine] {
   const m = new Float64Array(16);
   const linear: EngineNode[] = [];
   const eased: EngineNode[] = [];
@@ -90,6 +92,13 @@ function buildEngines(all: Pose[][]): [Engine, Engine] {
   });
   const options = { start: 0, end: (KEYS - 1) * SPACING, fps: FPS, mode: 'polar-slerp' as Mode };
   return [new Engine(linear, options), new Engine(eased, options)];
+}
+
+/** The linear scene on its own, as the studio builds one (its rows and the three.js ratio). */
+function buildEngine(all: Pose[][]): Engine {
+  const m = new Float64Array(16);
+  const nodes: EngineNode[] = all.map((keys, i) => ({ name: `o${i}`, parent: parentOf(i), mode: null, timeline: new Timeline(keys.map((p, k) => keyInput(m, p, k, 'linear'))) }));
+  return new Engine(nodes, { start: 0, end: (KEYS - 1) * SPACING, fps: FPS, mode: 'polar-slerp' });
 }
 
 function buildThree(all: Pose[][]): { mixer: THREE.AnimationMixer; scene: THREE.Scene } {
@@ -264,7 +273,8 @@ function sampledWindow(loop: Loop, frames: number): void {
 export async function run(): Promise<BenchReport> {
   const loadBefore = loadavg()[0];
   const all = poses(random(42));
-  const [engine, easedEngine] = buildEngines(all);
+  const engine = buildEngine(all);
+  const [pairLinear, pairEased] = buildPair(all);
   const three = buildThree(all);
   const modes = {} as Record<Mode, { nsPerObject: number; bytesPerFrame: number }>;
   const eased = {} as Record<Mode, { nsPerObject: number; bytesPerFrame: number; ratio: number }>;
@@ -273,11 +283,14 @@ export async function run(): Promise<BenchReport> {
     e.setFrame(frameAt(k));
     e.update();
   };
-  const loops: Loop[] = [...MODES.map((mode) => play(engine, mode)), ...MODES.map((mode) => play(easedEngine, mode))];
+  const loops: Loop[] = [...MODES.map((mode) => play(engine, mode)), ...MODES.map((mode) => play(pairEased, mode))];
+  const THREE_LOOP = loops.length;
   loops.push((k) => {
     three.mixer.setTime(frameAt(k) / FPS);
     three.scene.updateMatrixWorld();
   });
+  loops.push(...MODES.map((mode) => play(pairLinear, mode)));
+  const PAIR_LINEAR = THREE_LOOP + 1;
   const results = measureAll(loops);
   const rows: BenchReport['rows'] = MODES.map((mode, i) => {
     modes[mode] = { nsPerObject: round(results[i].nsPerObject), bytesPerFrame: results[i].bytesPerFrame };
@@ -285,15 +298,19 @@ export async function run(): Promise<BenchReport> {
   });
   MODES.forEach((mode, i) => {
     const r = results[MODES.length + i];
-    const ratio = round(r.nsPerObject / results[i].nsPerObject);
+    const ratio = round(r.nsPerObject / results[PAIR_LINEAR + i].nsPerObject);
     eased[mode] = { nsPerObject: round(r.nsPerObject), bytesPerFrame: r.bytesPerFrame, ratio };
     rows.push({ engine: 'inbetween, every key eased', mode, 'ns/object': r.nsPerObject, 'bytes/frame': r.bytesPerFrame, 'eased / linear': `${ratio}x` });
   });
-  const t = results[2 * MODES.length];
+  MODES.forEach((mode, i) => {
+    const r = results[PAIR_LINEAR + i];
+    rows.push({ engine: 'inbetween, linear, built beside the eased', mode, 'ns/object': r.nsPerObject, 'bytes/frame': r.bytesPerFrame, 'eased / linear': '' });
+  });
+  const t = results[THREE_LOOP];
   rows.push({ engine: 'three.js AnimationMixer', mode: 'linear + slerp', 'ns/object': t.nsPerObject, 'bytes/frame': t.bytesPerFrame, 'eased / linear': '' });
   const threeRatio = round(t.nsPerObject / modes['polar-slerp'].nsPerObject);
   const polar = MODES.indexOf('polar-slerp');
-  const perRound = pairedRatios(loops[polar], loops[2 * MODES.length]);
+  const perRound = pairedRatios(loops[polar], loops[THREE_LOOP]);
   const threeRatioMedian = round(median(perRound));
   const threeRatioRange = [round(Math.min(...perRound)), round(Math.max(...perRound))];
   const flat = flatness(random(7));
@@ -308,7 +325,7 @@ export async function run(): Promise<BenchReport> {
     notes: [
       `three.js ratio (our polar-slerp speed / three.js speed): best rounds ${threeRatio}x; median of ${ROUNDS} paired rounds (the two loops alternating in ${PAIR_CHUNKS} chunks of ${PAIR_FRAMES} frames) ${threeRatioMedian}x (range ${threeRatioRange[0]}x to ${threeRatioRange[1]}x)`,
       `keys per timeline, 10 to 10,000: slowest / fastest ns/object = ${flatRatio}x (goal <= 1.3x)`,
-      `eased: keys cycle through ${EASES.map((e) => JSON.stringify(e)).join(', ')}; step ignores eases (its ratio is the control: heap placement and noise); the goal is eased / linear <= 1.2x`,
+      `eased: keys cycle through ${EASES.map((e) => JSON.stringify(e)).join(', ')}; each eased row is over the linear scene built beside it, object by object (same heap placement); step ignores eases (its ratio is the control); the goal is eased / linear <= 1.2x`,
       `load average (1 min) ${round(loadBefore)} at the start, ${round(loadavg()[0])} at the end, on ${availableParallelism()} cores`,
       `ns/object: best of ${ROUNDS} interleaved rounds in process CPU time, a full GC before each; bytes/frame: all allocations in the frame loop (sampling heap profiler, 2,000 frames)`,
     ],
