@@ -277,7 +277,7 @@ export async function run(): Promise<BenchReport> {
   const [pairLinear, pairEased] = buildPair(all);
   const three = buildThree(all);
   const modes = {} as Record<Mode, { nsPerObject: number; bytesPerFrame: number }>;
-  const eased = {} as Record<Mode, { nsPerObject: number; bytesPerFrame: number; ratio: number }>;
+  const eased = {} as Record<Mode, { nsPerObject: number; bytesPerFrame: number; ratio: number; pairedMedian: number; pairedRange: number[] }>;
   const play = (e: Engine, mode: Mode): Loop => (k) => {
     e.setMode(mode);
     e.setFrame(frameAt(k));
@@ -299,8 +299,11 @@ export async function run(): Promise<BenchReport> {
   MODES.forEach((mode, i) => {
     const r = results[MODES.length + i];
     const ratio = round(r.nsPerObject / results[PAIR_LINEAR + i].nsPerObject);
-    eased[mode] = { nsPerObject: round(r.nsPerObject), bytesPerFrame: r.bytesPerFrame, ratio };
-    rows.push({ engine: 'inbetween, every key eased', mode, 'ns/object': r.nsPerObject, 'bytes/frame': r.bytesPerFrame, 'eased / linear': `${ratio}x` });
+    const paired = pairedRatios(loops[PAIR_LINEAR + i], loops[MODES.length + i]);
+    const pairedMedian = round(median(paired));
+    const pairedRange = [round(Math.min(...paired)), round(Math.max(...paired))];
+    eased[mode] = { nsPerObject: round(r.nsPerObject), bytesPerFrame: r.bytesPerFrame, ratio, pairedMedian, pairedRange };
+    rows.push({ engine: 'inbetween, every key eased', mode, 'ns/object': r.nsPerObject, 'bytes/frame': r.bytesPerFrame, 'eased / linear': `${ratio}x; paired ${pairedMedian}x (${pairedRange[0]}-${pairedRange[1]})` });
   });
   MODES.forEach((mode, i) => {
     const r = results[PAIR_LINEAR + i];
@@ -325,7 +328,7 @@ export async function run(): Promise<BenchReport> {
     notes: [
       `three.js ratio (our polar-slerp speed / three.js speed): best rounds ${threeRatio}x; median of ${ROUNDS} paired rounds (the two loops alternating in ${PAIR_CHUNKS} chunks of ${PAIR_FRAMES} frames) ${threeRatioMedian}x (range ${threeRatioRange[0]}x to ${threeRatioRange[1]}x)`,
       `keys per timeline, 10 to 10,000: slowest / fastest ns/object = ${flatRatio}x (goal <= 1.3x)`,
-      `eased: keys cycle through ${EASES.map((e) => JSON.stringify(e)).join(', ')}; each eased row is over the linear scene built beside it, object by object (same heap placement); step ignores eases (its ratio is the control); the goal is eased / linear <= 1.2x`,
+      `eased: keys cycle through ${EASES.map((e) => JSON.stringify(e)).join(', ')}; each eased row is over the linear scene built beside it, object by object (same heap placement); step ignores eases (its ratio is the control); "paired": median (range) of ${ROUNDS} rounds in which the eased and linear loops alternate in ${PAIR_CHUNKS} chunks of ${PAIR_FRAMES} frames, as for three.js; the goal is eased / linear <= 1.2x`,
       `load average (1 min) ${round(loadBefore)} at the start, ${round(loadavg()[0])} at the end, on ${availableParallelism()} cores`,
       `ns/object: best of ${ROUNDS} interleaved rounds in process CPU time, a full GC before each; bytes/frame: all allocations in the frame loop (sampling heap profiler, 2,000 frames)`,
     ],
