@@ -70,7 +70,6 @@ export function packKeys(out: Float64Array, frames: readonly number[], matrices:
   const n = frames.length;
   const old = memo ? rememberPacking(out, memo) : 0;
   const data = out.length === n * STRIDE ? out : new Float64Array(n * STRIDE);
-  const view = (k: number, field: number, size: number) => data.subarray(k * STRIDE + field, k * STRIDE + field + size);
   const flipped = memo ? new Uint8Array(n) : null;
   if (match.length < n) match = new Int32Array(2 * n);
   for (let k = 0; k < n; k++) {
@@ -78,7 +77,13 @@ export function packKeys(out: Float64Array, frames: readonly number[], matrices:
     const j = old > 0 ? packedIndex(matrices[k], k > 0 ? match[k - 1] + 1 : 0, k, old) : -1;
     match[k] = j;
     if (j >= 0) recall(data, k * STRIDE, j);
-    else decomposeTransform(view(k, T, 3), view(k, Q, 4), view(k, S, 9), matrices[k]);
+    else {
+      const o = k * STRIDE;
+      decomposeTransform(p3, p4, p9, matrices[k]);
+      put(data, o + T, p3, 3);
+      put(data, o + Q, p4, 4);
+      put(data, o + S, p9, 9);
+    }
     const neg = k > 0 && align(data, k * STRIDE + Q);
     if (flipped) flipped[k] = neg ? 1 : 0;
   }
