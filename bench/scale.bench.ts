@@ -451,6 +451,19 @@ const DS_LABELS = { dsKey: 'dope sheet click on a key', dsScroll: 'dope sheet wh
 const progress = (line: string) => process.env.SCALE_PROGRESS && console.error(`scale: ${line}`);
 
 const LABELS = { key: '`n`', undo: 'Ctrl+Z', select: 'outliner click on a far row', scroll: 'outliner wheel scroll' } as const;
+
+/** The two table rows of one interaction: CPU and longest task / wall; the handler, frame and render split. */
+function interactionRows(label: string, m: Interaction): BenchReport['rows'] {
+  return [{
+    measure: `${label}: CPU ms (longest task CPU) / wall ms (longest long task)`,
+    studio: `${fmt(m.cpuMs)} (${fmt(m.longestTaskCpuMs)}) / ${fmt(m.ms)} (${fmt(m.longestTaskMs)})`,
+    'three.js': '',
+  }, {
+    measure: `${label}: CPU ms of the handlers / the next frame callback / style+layout+paint`,
+    studio: `${fmt(m.handlerCpuMs)} / ${fmt(m.frameCpuMs)} / ${fmt(m.renderCpuMs)}`,
+    'three.js': '',
+  }];
+}
 const fmt = (v: number | undefined) => (v === undefined ? '-' : v.toFixed(1));
 
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
@@ -519,24 +532,8 @@ export async function run(): Promise<BenchReport> {
         { measure: 'playback: frame callbacks, wall clock per frame (ms)', studio: main, 'three.js': threeMain },
         { measure: 'playback: main-thread task wall time per frame (ms)', studio: task, 'three.js': threeTask },
         { measure: 'playback: rAF interval (ms)', studio: interval, 'three.js': threeInterval },
-        ...(['key', 'undo', 'select', 'scroll'] as const).flatMap((k) => [{
-          measure: `${LABELS[k]}: CPU ms (longest task CPU) / wall ms (longest long task)`,
-          studio: `${fmt(ia[k].cpuMs)} (${fmt(ia[k].longestTaskCpuMs)}) / ${fmt(ia[k].ms)} (${fmt(ia[k].longestTaskMs)})`,
-          'three.js': '',
-        }, {
-          measure: `${LABELS[k]}: CPU ms of the handlers / the next frame callback / style+layout+paint`,
-          studio: `${fmt(ia[k].handlerCpuMs)} / ${fmt(ia[k].frameCpuMs)} / ${fmt(ia[k].renderCpuMs)}`,
-          'three.js': '',
-        }]),
-        ...(['dsKey', 'dsScroll'] as const).flatMap((k) => [{
-          measure: `${DS_LABELS[k]}: CPU ms (longest task CPU) / wall ms (longest long task)`,
-          studio: `${fmt(ds[k].cpuMs)} (${fmt(ds[k].longestTaskCpuMs)}) / ${fmt(ds[k].ms)} (${fmt(ds[k].longestTaskMs)})`,
-          'three.js': '',
-        }, {
-          measure: `${DS_LABELS[k]}: CPU ms of the handlers / the next frame callback / style+layout+paint`,
-          studio: `${fmt(ds[k].handlerCpuMs)} / ${fmt(ds[k].frameCpuMs)} / ${fmt(ds[k].renderCpuMs)}`,
-          'three.js': '',
-        }]),
+        ...(['key', 'undo', 'select', 'scroll'] as const).flatMap((k) => interactionRows(LABELS[k], ia[k])),
+        ...(['dsKey', 'dsScroll'] as const).flatMap((k) => interactionRows(DS_LABELS[k], ds[k])),
         ...(['key', 'undo', 'select', 'press', 'scroll', 'dsKey', 'dsScroll'] as const).map((k) => ({
           measure: `${k in DS_LABELS ? DS_LABELS[k as keyof typeof DS_LABELS] : LABELS[k as keyof typeof LABELS]}: in all, handlers + frame callback + style+layout+paint counted once (ms)`,
           studio: `${fmt(inAll(all[k]))} (${fmt(all[k].handlerCpuMs)} + ${fmt(all[k].frameCpuMs)} + ${fmt(all[k].renderOuterCpuMs)})`,

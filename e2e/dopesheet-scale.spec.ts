@@ -3,27 +3,12 @@
 // shows the last objects' rows and drops the first ones; a click on a key
 // selects exactly that key and Escape clears it. Behaviour only: nothing here
 // measures speed (bench/scale.bench.ts does).
-import { expect, test, translation } from './fixtures';
+import { crowdScene, expect, test } from './fixtures';
 
 const COUNT = 10_000;
 
-/** A crowd of COUNT cubes in a row of rows, three keys each (generated here). */
-function crowd(): string {
-  const side = Math.ceil(Math.sqrt(COUNT));
-  const objects = Array.from({ length: COUNT }, (_, i) => {
-    const x = (i % side) - side / 2, z = Math.floor(i / side) - side / 2;
-    return {
-      name: `obj${i}`, parent: null, mesh: 'Cube', matrix: translation(x, 0, z, 0.4),
-      keyframes: [0, 20, 40].map((frame) => ({ frame, matrix: translation(x, frame / 20, z, 0.4) })),
-    };
-  });
-  return JSON.stringify({
-    format: 'inbetween-scene', version: 1, name: 'Crowd',
-    timeline: { fps: 24, start: 0, end: 40, interpolation: 'polar-slerp' },
-    objects,
-    cameras: [{ name: 'Top', matrix: [1, 0, 0, 0, 0, 0.6, 0.8, 0, 0, -0.8, 0.6, 0, 0, 90, 70, 1], fovY: 50, near: 0.1, far: 400 }],
-  });
-}
+/** A crowd of COUNT cubes in a grid, three keys each (generated here). */
+const crowd = () => crowdScene(COUNT, [0, 20, 40]);
 
 test.describe.configure({ timeout: 420_000 });
 

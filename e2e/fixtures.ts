@@ -101,6 +101,28 @@ export function testScene(overrides: Record<string, unknown> = {}): Record<strin
   };
 }
 
+/**
+ * A crowd of `count` cubes in a square grid as scene text, each keyed at
+ * `frames` (rising one unit per 20 frames), seen by a "Top" camera: the
+ * 10,000-object specs' scene, generated here.
+ */
+export function crowdScene(count: number, frames: readonly number[]): string {
+  const side = Math.ceil(Math.sqrt(count));
+  const objects = Array.from({ length: count }, (_, i) => {
+    const x = (i % side) - side / 2, z = Math.floor(i / side) - side / 2;
+    return {
+      name: `obj${i}`, parent: null, mesh: 'Cube', matrix: translation(x, 0, z, 0.4),
+      keyframes: frames.map((frame) => ({ frame, matrix: translation(x, frame / 20, z, 0.4) })),
+    };
+  });
+  return JSON.stringify({
+    format: 'inbetween-scene', version: 1, name: 'Crowd',
+    timeline: { fps: 24, start: 0, end: 40, interpolation: 'polar-slerp' },
+    objects,
+    cameras: [{ name: 'Top', matrix: [1, 0, 0, 0, 0, 0.6, 0.8, 0, 0, -0.8, 0.6, 0, 0, 90, 70, 1], fovY: 50, near: 0.1, far: 400 }],
+  });
+}
+
 /** Serves `scene` (an object or text) at test-scenes/NAME and opens the studio on it with ?scene=. */
 export async function openScene(page: Page, scene: Record<string, unknown> | string, name = 'test.json'): Promise<void> {
   const body = typeof scene === 'string' ? scene : JSON.stringify(scene);

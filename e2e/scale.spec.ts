@@ -2,27 +2,12 @@
 // virtualized outliner reports every object and shows later rows on scroll,
 // a far object can be selected, keyed with `n` and the key undone. Behaviour
 // only: nothing here measures speed (bench/scale.bench.ts does).
-import { expect, test, translation } from './fixtures';
+import { crowdScene, expect, test } from './fixtures';
 
 const COUNT = 10_000;
 
-/** A crowd of COUNT cubes in a grid, two keys each (generated here; about 10 MB of JSON). */
-function crowd(): string {
-  const side = Math.ceil(Math.sqrt(COUNT));
-  const objects = Array.from({ length: COUNT }, (_, i) => {
-    const x = (i % side) - side / 2, z = Math.floor(i / side) - side / 2;
-    return {
-      name: `obj${i}`, parent: null, mesh: 'Cube', matrix: translation(x, 0, z, 0.4),
-      keyframes: [{ frame: 0, matrix: translation(x, 0, z, 0.4) }, { frame: 20, matrix: translation(x, 1, z, 0.4) }],
-    };
-  });
-  return JSON.stringify({
-    format: 'inbetween-scene', version: 1, name: 'Crowd',
-    timeline: { fps: 24, start: 0, end: 40, interpolation: 'polar-slerp' },
-    objects,
-    cameras: [{ name: 'Top', matrix: [1, 0, 0, 0, 0, 0.6, 0.8, 0, 0, -0.8, 0.6, 0, 0, 90, 70, 1], fovY: 50, near: 0.1, far: 400 }],
-  });
-}
+/** A crowd of COUNT cubes in a grid, two keys each; about 10 MB of JSON (generated here). */
+const crowd = () => crowdScene(COUNT, [0, 20]);
 
 test.describe.configure({ timeout: 420_000 });
 

@@ -22,6 +22,7 @@
 // left to parseScene); an "ease" in a version 1 file; anything thrown.
 // Cost: one pass over the text, JSON.parse per object, one polar
 // decomposition per key; allocations per object, none per key.
+import { copyMatrix } from '../anim/graph';
 import { STRIDE, packKeys } from '../anim/keys';
 import { type Ease, toEase } from '../anim/ease';
 import { Checker } from './check';
@@ -304,10 +305,7 @@ class Scratch {
   /** Matrices a .. a + count - 1, copied into pooled arrays (a list of exactly `count`). */
   matrices(keyMatrices: Float64Array, a: number, count: number): Float64Array[] {
     while (this.pool.length < count) this.pool.push(new Float64Array(16));
-    for (let k = 0; k < count; k++) {
-      const m = this.pool[k];
-      for (let i = 0, o = 16 * (a + k); i < 16; i++) m[i] = keyMatrices[o + i];
-    }
+    for (let k = 0; k < count; k++) copyMatrix(this.pool[k], 0, keyMatrices, 16 * (a + k));
     return this.pool.length === count ? this.pool : this.pool.slice(0, count);
   }
 }

@@ -8,7 +8,7 @@
 // selects blur after a pointer-made choice so the keys work again at once.
 // Cost: setters write only when the value changed.
 import { MODES, type Mode } from '../../anim/mode';
-import { button, el, setAttr, setOptions, setPressed } from '../widgets/dom';
+import { button, el, setAttr, setOptions, setPressed, setText } from '../widgets/dom';
 import type { Action } from '../input/keys';
 
 /** An example scene the menu offers (files/loader.ts lists them). */
@@ -111,12 +111,11 @@ export class Toolbar {
   setPlaying(playing: boolean): void {
     setPressed(this.play, playing);
     const text = playing ? '❚❚ Pause' : '▶ Play';
-    if (this.play.textContent !== text) this.play.textContent = text;
+    setText(this.play, text);
   }
 
   setFrame(frame: number): void {
-    const text = String(frame);
-    if (this.frame.textContent !== text) this.frame.textContent = text;
+    setText(this.frame, String(frame));
   }
 
   setRange(end: number): void {

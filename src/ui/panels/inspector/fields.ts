@@ -91,7 +91,7 @@ export class InspectorFields {
   setKeyState(frame: number, keyed: boolean, keyCount: number, posed: boolean): void {
     const where = keyed ? `key at frame ${frame}` : `frame ${frame}: between keys`;
     const text = `${where} · ${keyCount} key${keyCount === 1 ? '' : 's'}${posed ? ' · unkeyed pose (n keys it)' : ''}`;
-    if (this.keyState.textContent !== text) this.keyState.textContent = text;
+    setText(this.keyState, text);
   }
 
   /** Shows a local matrix (skips the work when it is the one already shown). */
