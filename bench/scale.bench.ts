@@ -36,7 +36,8 @@ import type { BenchReport } from './report';
 const root = resolve(import.meta.dirname, '..');
 const OBJECTS = Number(process.env.SCALE_OBJECTS ?? 10_000);
 const KEYS = 20;
-const PORT = 4193;
+/** The preview server's port: BENCH_PORT, else 4193 (two benches at once need two ports). */
+const PORT = Number(process.env.BENCH_PORT ?? 4193);
 /** Frames measured per playback round, and rounds per page (interleaved). */
 const FRAMES = 60;
 const ROUNDS = 3;
