@@ -4,14 +4,16 @@
 // returning y(s). Curves are stored as six polynomial coefficients,
 //   x(s) = ((ax·s + bx)·s + cx)·s,  y(s) = ((ay·s + by)·s + cy)·s,
 // at an offset in any number array; the prepared form (bezierPrepare) adds
-// a table of s and ds/du at u = j/64 and one flag per interval. Where the
-// flag is set, a cubic Hermite guess from the table and one Newton step that
-// takes its slope from the same Hermite (no division) finish the solve;
-// the flag is set, on the interval's first use, only where that matched
-// the plain solver to 1e-12 in y at nine samples across the interval (all
-// but the few intervals next to a flat spot of x, e.g. ease-in's end,
-// ease-out's start). So a prepared curve is written once more after
-// bezierPrepare: each interval's flag, by the first evaluation in it.
+// a table of s at u = j/256, one flag per interval and room for a quintic
+// per interval. An interval's first use decides its flag (certify):
+// POLYNOMIAL when the quintic Hermite of y(u) over it (matching y, dy/du and
+// d²y/du² at both ends, from the table's s) gives the plain solver's y to
+// 1e-12 at 17 samples across it; evaluating it is then five multiply-adds.
+// Else REFUSED (a few intervals next to a flat spot of x, e.g. ease-in's
+// end, ease-out's start, where y(u) has unbounded derivatives): a checked
+// Newton step from the table, or the bracketed loop. So a prepared curve is
+// written again after bezierPrepare, on first use of each interval, and
+// results never depend on which intervals were used first.
 // Invariants: with x1, x2 in [0, 1], x(s) is non-decreasing on [0, 1] (its
 // derivative is a non-negative quadratic there), so the root is bracketed
 // and unique up to flat spots; the solver keeps the bracket [lo, hi] and
@@ -20,17 +22,19 @@
 // (|y'| <= 9 for y1, y2 in [-1, 2]), except where x(s) is so flat that
 // rounding in x alone moves y by more (|dy/du|·1e-16 > 1e-9: within ~1e-14
 // of u = 1 on curves with x2 ~ 1, or at an inner flat spot, x1 = 1, x2 = 0).
-// In an interval without the flag the prepared path accepts its Newton step
-// only when a second residual shows the step below the same tolerance, else
-// it runs the bracketed loop inside the table interval. u <= 0 gives
-// exactly 0, u >= 1 exactly 1.
+// In a REFUSED interval the prepared path accepts its Newton step only when
+// a second residual shows the step below the same tolerance, else it runs
+// the bracketed loop inside the table interval. u <= 0 gives exactly 0,
+// u >= 1 exactly 1.
 // bezierEaseAt works in place on a { t } object, so that per-frame callers pass
 // and get no double across a call (V8 boxes those where it does not inline).
 // Cost: plain solve about 4-5 Newton steps (~6 multiply-adds and a division
-// each) for the presets, at most BEZIER_MAX_ITERATIONS; prepared, flagged
-// interval: a table lookup and ~30 multiply-adds, no division; otherwise
-// one Newton step and one more residual, rarely the loop; no allocation.
-// Preparing costs 65 plain solves, certifying an interval ~18, once each.
+// each) for the presets, at most BEZIER_MAX_ITERATIONS; prepared: a quintic
+// interval (all but 0-7 of the 256 for the CSS presets) a table lookup and
+// five multiply-adds; otherwise one Newton step and one more residual,
+// rarely the loop; no allocation. Preparing costs 257 plain solves;
+// certifying an interval 17 more, once each. A prepared curve is 2,055
+// numbers (16 KB), one per distinct curve (anim/ease.ts shares them).
 
 /** Numbers a curve takes in a coefficient array. */
 export const BEZIER_COEFFICIENTS = 6;
@@ -122,78 +126,89 @@ export function bezierEase(c: ArrayLike<number>, o: number, u: number): number {
   return ((c[o + 3] * s + c[o + 4]) * s + c[o + 5]) * s;
 }
 
-/** Intervals of the prepared table (u = j / 64). */
-export const BEZIER_TABLE_INTERVALS = 64;
+/** Intervals of the prepared table (u = j / 256). */
+export const BEZIER_TABLE_INTERVALS = 256;
 const N = BEZIER_TABLE_INTERVALS;
-/** Offset of the table in a prepared curve: s and ds/du·(1/64) at each of the 65 nodes. */
+/** Offset of the table in a prepared curve: s at each of the N + 1 nodes u = j / N. */
 const TABLE = BEZIER_COEFFICIENTS;
-/** Offset of the per-interval flags: CERTIFIED, REFUSED, or UNCHECKED until the interval is first used. */
-const FLAGS = TABLE + 2 * (N + 1);
-/** Numbers a prepared curve takes: the coefficients, the node table, one flag per interval. */
-export const BEZIER_PREPARED = FLAGS + N;
-/** The prepared path's Newton step must be this small for its derivative to stand for the root's. */
+/** Offset of the per-interval flags: POLYNOMIAL, REFUSED, or UNCHECKED until the interval is first used. */
+const FLAGS = TABLE + N + 1;
+/** Offset of the per-interval polynomials: y in the interval's local t as 6 power-basis coefficients. */
+const POLY = FLAGS + N;
+/** Numbers a prepared curve takes: the coefficients, the node table, one flag and one quintic per interval. */
+export const BEZIER_PREPARED = POLY + 6 * N;
+/** The checked path's Newton step must be this small for its derivative to stand for the root's. */
 const GUESS_STEP = 1e-6;
-const CERTIFIED = 1;
+const POLYNOMIAL = 3;
 const REFUSED = 0;
 const UNCHECKED = 2;
-/** Samples per interval when certifying it (t = k / CERTIFY_SAMPLES, both ends included). */
-const CERTIFY_SAMPLES = 8;
-/** A certified interval's one-step results are within this of the plain solver's at every sample. */
+/** Samples per interval when certifying its quintic (t = k / CERTIFY_SAMPLES, both ends included; its error peaks inside). */
+const CERTIFY_SAMPLES = 16;
+/** A certified quintic is within this of the plain solver's y at every sample. */
 const CERTIFY_TOLERANCE = 1e-12;
 
 /**
  * Writes the prepared curve at out[o..o + BEZIER_PREPARED) and returns out:
- * the coefficients; the table of s and the slope ds/du (scaled by the
- * interval 1/64) at u = j/64 (a node where x is flat, slope unbounded, gets
- * the neighbouring secant instead); then per interval a flag, UNCHECKED
- * here. The first evaluation in an interval decides it (certify): CERTIFIED
- * when the one-step path (Hermite guess, one Newton step with the Hermite
- * slope) matches the plain solver to 1e-12 in y at 9 samples across the
- * interval, else REFUSED (near flat spots of x, where the guess is poor;
- * those take the checked path). The flag depends on the curve alone, so
- * results do not depend on which intervals were visited first. Cost: 65
- * plain solves; each interval's first use ~18 more.
+ * the coefficients; the table of s at u = j/N, N = 256; then per interval a
+ * flag, UNCHECKED here, and room for its quintic. The first evaluation in an
+ * interval decides the flag (certify): POLYNOMIAL where the quintic matches
+ * the plain solver to 1e-12 in y at 17 samples across the interval, else
+ * REFUSED. The flag depends on the curve alone, so results do not depend on
+ * which intervals were visited first. Cost: 257 plain solves; each
+ * interval's first use ~17 more.
  */
 export function bezierPrepare<T extends { [i: number]: number }>(out: T, o: number, x1: number, y1: number, x2: number, y2: number): T {
   bezierCoefficients(out, o, x1, y1, x2, y2);
-  const c = [out[o], out[o + 1], out[o + 2]];
-  const nodes = Array.from({ length: N + 1 }, (_, j) => bezierSolve(c, 0, j / N));
-  for (let j = 0; j <= N; j++) {
-    const s = nodes[j];
-    const dx = (3 * c[0] * s + 2 * c[1]) * s + c[2];
-    const secant = (nodes[Math.min(N, j + 1)] - nodes[Math.max(0, j - 1)]) / (Math.min(N, j + 1) - Math.max(0, j - 1));
-    out[o + TABLE + 2 * j] = s;
-    out[o + TABLE + 2 * j + 1] = dx > 1e-6 ? 1 / (dx * N) : secant;
-  }
+  const x = [out[o], out[o + 1], out[o + 2]];
+  for (let j = 0; j <= N; j++) out[o + TABLE + j] = bezierSolve(x, 0, j / N);
   for (let j = 0; j < N; j++) out[o + FLAGS + j] = UNCHECKED;
   return out;
 }
 
 /** Decides and returns the flag of interval j of the prepared curve at c[o..] (bezierPrepare leaves it UNCHECKED). */
 function certify(c: { [i: number]: number }, o: number, j: number): number {
-  c[o + FLAGS + j] = CERTIFIED;
-  return (c[o + FLAGS + j] = certified(c, o, j) ? CERTIFIED : REFUSED);
-}
-
-/**
- * Whether interval j of the prepared curve at c[o..] (its flag set to CERTIFIED)
- * gives the plain solver's y at every sample across it.
- */
-function certified(c: { [i: number]: number }, o: number, j: number): boolean {
+  writeQuintic(c, o, j);
+  c[o + FLAGS + j] = POLYNOMIAL;
   for (let k = 0; k <= CERTIFY_SAMPLES; k++) {
     const u = (j + Math.min(k / CERTIFY_SAMPLES, 1 - 2 ** -20)) / N;
     if (!(u > 0 && u < 1)) continue;
     const fast = bezierEasePrepared(c as ArrayLike<number>, o, u);
-    if (!(Math.abs(fast - bezierEase(c as ArrayLike<number>, o, u)) <= CERTIFY_TOLERANCE)) return false;
+    if (!(Math.abs(fast - bezierEase(c as ArrayLike<number>, o, u)) <= CERTIFY_TOLERANCE)) return (c[o + FLAGS + j] = REFUSED);
   }
-  return true;
+  return POLYNOMIAL;
 }
 
 /**
- * bezierEase for a prepared curve at c[o..]: in a certified interval the
- * one-step path; elsewhere a Hermite guess and one Newton step, accepted when
- * the next residual's step is below BEZIER_S_TOLERANCE, otherwise the
- * bracketed loop inside the table interval.
+ * Writes interval j's quintic: the Hermite polynomial in the local t
+ * (u = (j + t) / N) matching y, dy/dt and d²y/dt² at both ends, from the
+ * table's s there (dy/du = y'/x', d²y/du² = (y''x' - y'x'')/x'³). Where x is
+ * flat at an end the numbers are huge or not finite; such an interval fails
+ * certification.
+ */
+function writeQuintic(c: { [i: number]: number }, o: number, j: number): void {
+  const [ax, bx, cx, ay, by, cy] = [c[o], c[o + 1], c[o + 2], c[o + 3], c[o + 4], c[o + 5]];
+  const ends = [0, 1].map((e) => {
+    const s = c[o + TABLE + j + e];
+    const dx = (3 * ax * s + 2 * bx) * s + cx;
+    const dy = (3 * ay * s + 2 * by) * s + cy;
+    return [((ay * s + by) * s + cy) * s, dy / dx / N, ((6 * ay * s + 2 * by) * dx - dy * (6 * ax * s + 2 * bx)) / (dx * dx * dx) / (N * N)];
+  });
+  const [[p0, v0, a0], [p1, v1, a1]] = ends;
+  const dp = p1 - p0;
+  const q = o + POLY + 6 * j;
+  c[q] = p0;
+  c[q + 1] = v0;
+  c[q + 2] = a0 / 2;
+  c[q + 3] = 10 * dp - 6 * v0 - 4 * v1 - (3 * a0 - a1) / 2;
+  c[q + 4] = -15 * dp + 8 * v0 + 7 * v1 + (3 * a0 - 2 * a1) / 2;
+  c[q + 5] = 6 * dp - 3 * (v0 + v1) - (a0 - a1) / 2;
+}
+
+/**
+ * bezierEase for a prepared curve at c[o..]: in a certified interval its
+ * quintic; elsewhere a guess between the table's nodes and one Newton step,
+ * accepted when the next residual's step is below BEZIER_S_TOLERANCE,
+ * otherwise the bracketed loop inside the table interval.
  */
 export function bezierEasePrepared(c: ArrayLike<number>, o: number, u: number): number {
   held.t = u;
@@ -218,48 +233,37 @@ export function bezierEaseAt(ref: { t: number }, c: ArrayLike<number>, o: number
     ref.t = 1;
     return;
   }
-  const ax = c[o], bx = c[o + 1], cx = c[o + 2];
   const f = u * N;
   const j = f | 0;
   const t = f - j;
-  const p = o + TABLE + 2 * j;
-  const lo = c[p], m0 = c[p + 1], hi = c[p + 2], m1 = c[p + 3];
-  const t2 = t * t, t3 = t2 * t;
-  const s = (2 * t3 - 3 * t2 + 1) * lo + (t3 - 2 * t2 + t) * m0 + (3 * t2 - 2 * t3) * hi + (t3 - t2) * m1;
-  const ay = c[o + 3], by = c[o + 4], cy = c[o + 5];
   let flag = c[o + FLAGS + j];
   if (flag === UNCHECKED) flag = certify(c as { [i: number]: number }, o, j);
-  if (flag === CERTIFIED) {
-    // Certified: one Newton step d = -(x(s) - u)·ds/du, the slope from the
-    // Hermite for 1 / x'(s), and y(s + d) to first order, y(s) + y'(s)·d
-    // (d is below ~1e-6 here, so the rest is below the certified 1e-12).
-    const slope = ((6 * t2 - 6 * t) * (lo - hi) + (3 * t2 - 4 * t + 1) * m0 + (3 * t2 - 2 * t) * m1) * N;
-    const y = ((ay * s + by) * s + cy) * s;
-    const dy = (3 * ay * s + 2 * by) * s + cy;
-    ref.t = y - dy * ((((ax * s + bx) * s + cx) * s - u) * slope);
+  if (flag === POLYNOMIAL) {
+    const q = o + POLY + 6 * j;
+    ref.t = c[q] + t * (c[q + 1] + t * (c[q + 2] + t * (c[q + 3] + t * (c[q + 4] + t * c[q + 5]))));
     return;
   }
+  const p = o + TABLE + j;
   root.u = u;
-  root.s = s;
+  root.s = c[p] + (c[p + 1] - c[p]) * t;
   checkedSolve(c, o, p);
-  const solved = root.s;
-  ref.t = ((ay * solved + by) * solved + cy) * solved;
+  const s = root.s;
+  ref.t = ((c[o + 3] * s + c[o + 4]) * s + c[o + 5]) * s;
 }
 
 /**
  * The prepared path outside certified intervals (kept out of bezierEaseAt so
  * the hot function stays small enough to inline): from the guess root.s for
- * root.u in the table interval at c[p..], one Newton step accepted when the
- * next residual's step is below BEZIER_S_TOLERANCE, else the bracketed loop;
- * leaves s in root.s. Numbers travel in `root`, so no double is boxed.
+ * root.u in the table interval [c[p], c[p + 1]], one Newton step accepted
+ * when the next residual's step is below BEZIER_S_TOLERANCE, else the
+ * bracketed loop; leaves s in root.s. Numbers travel in `root`, so no double
+ * is boxed.
  */
 function checkedSolve(c: ArrayLike<number>, o: number, p: number): void {
   const ax = c[o], bx = c[o + 1], cx = c[o + 2];
   const u = root.u;
-  const lo = c[p], hi = c[p + 2];
-  let s = root.s;
-  if (!(s >= lo)) s = lo;
-  if (!(s <= hi)) s = hi;
+  const lo = c[p], hi = c[p + 1];
+  const s = root.s;
   const inv = 1 / ((3 * ax * s + 2 * bx) * s + cx);
   const s1 = s - (((ax * s + bx) * s + cx) * s - u) * inv;
   const step = (((ax * s1 + bx) * s1 + cx) * s1 - u) * inv;

@@ -12,7 +12,11 @@
 // 7117be8), then once more on purpose when the prepared bezier solver
 // changed (64-interval table, certified one-step intervals): that moved the
 // eased matrices by at most 5.8e-11 (of 1.5 million numbers, 107,507
-// changed in their last bits; step mode's digests stayed the same).
+// changed in their last bits; step mode's digests stayed the same); and a
+// third time, on purpose, when the solver gained per-interval quintics
+// (256 intervals): at most 5.0e-11 (120,785 of 1,539,840 numbers; step
+// unchanged). Accuracy itself is checked apart from this snapshot, against
+// the plain solver, in tests/anim/eased.test.ts.
 // Never regenerate it to make a failing test pass: a difference means eased
 // (or linear) evaluation changed its output.
 import { createHash } from 'node:crypto';

@@ -11,6 +11,8 @@ import fc from 'fast-check';
 import { type Ease, Engine, MODES, type Mode, Timeline } from '../../src/anim';
 import { KERNELS, OVERSHOOT_KERNELS, runKernel } from '../../src/anim/kernels';
 import { STRIDE } from '../../src/anim/keys';
+import { easeCurve } from '../../src/anim/ease';
+import { bezierCoefficients, bezierEase } from '../../src/math';
 import { EASED_SNAPSHOT, easedDigest, playbackDigest, random, randomMatrix } from './eased-digest';
 
 const snapshot = JSON.parse(readFileSync(EASED_SNAPSHOT, 'utf8')) as Record<'timelines' | 'playback', Record<Mode, string>>;
@@ -110,5 +112,35 @@ describe('runKernel', () => {
       (over ? OVERSHOOT_KERNELS : KERNELS)[mode](want, d, { ...seg });
       expect(bits(got)).toEqual(bits(want));
     }), { numRuns: 400 });
+  });
+});
+
+describe('eased evaluation against the plain bezier solver', () => {
+  // Independent of the snapshot: the timeline's prepared solver (quintic,
+  // one-step and checked intervals) against the segment evaluated at the
+  // plain solver's eased parameter, for any keys, eases, frames and mode.
+  it('matches the kernel at the plain solver\'s eased parameter to 1e-9', () => {
+    const coefficients = new Float64Array(6);
+    fc.assert(fc.property(keysArb.filter((k) => k.length >= 2), fc.array(fc.double({ min: -30, max: 400, noNaN: true }), { minLength: 1, maxLength: 20 }), modeArb, (keys, frames, mode) => {
+      const timeline = new Timeline(keys);
+      const d = timeline.packedData();
+      const got = new Float64Array(16);
+      const want = new Float64Array(16);
+      for (const frame of frames) {
+        timeline.evaluate(got, frame, mode);
+        let k = keys.length - 1;
+        while (k > 0 && keys[k].frame > frame) k--;
+        const held = frame <= keys[0].frame || k === keys.length - 1 || frame === keys[k].frame || mode === 'step' || keys[k].ease === 'hold';
+        if (held) want.set(timeline.matrixAt(keys[frame <= keys[0].frame ? 0 : k].frame)!);
+        else {
+          const h = keys[k + 1].frame - keys[k].frame;
+          const u = (frame - keys[k].frame) / h;
+          const c = easeCurve(keys[k].ease);
+          const t = c === null ? u : bezierEase(bezierCoefficients(coefficients, 0, c[0], c[1], c[2], c[3]), 0, u);
+          runKernel(want, d, { a: k * STRIDE, b: (k + 1) * STRIDE, h, t }, mode, !(t >= 0 && t <= 1));
+        }
+        for (let i = 0; i < 16; i++) expect(Math.abs(got[i] - want[i])).toBeLessThan(1e-9);
+      }
+    }), { numRuns: 300 });
   });
 });

@@ -5,7 +5,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
-  BEZIER_COEFFICIENTS, BEZIER_PREPARED, bezierCoefficients, bezierEase, bezierEaseAt, bezierEasePrepared, bezierPrepare, bezierSolve, bezierX, bezierY,
+  BEZIER_COEFFICIENTS, BEZIER_PREPARED, BEZIER_TABLE_INTERVALS, bezierCoefficients, bezierEase, bezierEaseAt, bezierEasePrepared, bezierPrepare, bezierSolve, bezierX, bezierY,
   cubicBezier,
 } from '../../src/math/index';
 
@@ -39,6 +39,12 @@ function tolerance(x1: number, y1: number, x2: number, y2: number, u: number): n
   return 1e-9 + Math.abs(dbern(y1, y2, s) / dbern(x1, x2, s)) * 1e-15;
 }
 
+/** The prepared layout (math/bezier.ts): coefficients, the node table, a flag per interval, a quintic per interval. */
+const N = BEZIER_TABLE_INTERVALS;
+const FLAGS = BEZIER_COEFFICIENTS + N + 1;
+const POLY = FLAGS + N;
+/** The flag values of math/bezier.ts. */
+const [REFUSED, UNCHECKED, POLYNOMIAL] = [0, 2, 3];
 const coefficients = (x1: number, y1: number, x2: number, y2: number) => bezierCoefficients(new Float64Array(6), 0, x1, y1, x2, y2);
 const unit = fc.double({ min: 0, max: 1, noNaN: true });
 const yArb = fc.double({ min: -1, max: 2, noNaN: true });
@@ -165,16 +171,40 @@ describe('bezierSolve and bezierEase', () => {
 describe('bezierPrepare and bezierEasePrepared', () => {
   const prepared = (x1: number, y1: number, x2: number, y2: number) => bezierPrepare(new Float64Array(BEZIER_PREPARED), 0, x1, y1, x2, y2);
 
-  it('writes the coefficients, a table of s at u = j/64 and a flag per interval, returning out', () => {
+  it('writes the coefficients, a table of s at u = j/N, a flag and a quintic per interval, returning out', () => {
     const out = new Float64Array(3 + BEZIER_PREPARED);
     expect(bezierPrepare(out, 3, 0.42, 0, 0.58, 1)).toBe(out);
     expect(Array.from(out.subarray(3, 9))).toEqual(Array.from(coefficients(0.42, 0, 0.58, 1)));
-    expect(BEZIER_PREPARED).toBe(6 + 2 * 65 + 64);
-    expect([out[3 + 6], out[3 + 6 + 64], out[3 + 6 + 128]]).toEqual([0, 0.5, 1]);
-    // Flags are decided on first use; ease-in-out is smooth everywhere, so every interval takes the one-step path.
-    expect(Array.from(out.subarray(3 + 136, 3 + 200)).every((f) => f === 2)).toBe(true);
-    for (let j = 0; j < 64; j++) bezierEasePrepared(out, 3, (j + 0.5) / 64);
-    expect(Array.from(out.subarray(3 + 136, 3 + 200)).every((f) => f === 1)).toBe(true);
+    expect(N).toBe(256);
+    expect(BEZIER_PREPARED).toBe(6 + (N + 1) + N + 6 * N);
+    expect([out[3 + 6], out[3 + 6 + N / 2], out[3 + 6 + N]]).toEqual([0, 0.5, 1]);
+    // Flags are decided on first use; ease-in-out is smooth everywhere, so every interval takes its quintic.
+    expect(Array.from(out.subarray(3 + FLAGS, 3 + FLAGS + N)).every((f) => f === UNCHECKED)).toBe(true);
+    for (let j = 0; j < N; j++) bezierEasePrepared(out, 3, (j + 0.5) / N);
+    expect(Array.from(out.subarray(3 + FLAGS, 3 + FLAGS + N)).every((f) => f === POLYNOMIAL)).toBe(true);
+  });
+
+  it("an interval's quintic meets y, dy/du and d²y/du² of the curve at both ends", () => {
+    const [x1, y1, x2, y2] = [0.25, 0.1, 0.25, 1];
+    const c = prepared(x1, y1, x2, y2);
+    const j = 100;
+    bezierEasePrepared(c, 0, (j + 0.5) / N);
+    expect(c[FLAGS + j]).toBe(POLYNOMIAL);
+    const q = Array.from(c.subarray(POLY + 6 * j, POLY + 6 * j + 6));
+    const p = (t: number) => q.reduceRight((acc, k) => acc * t + k, 0);
+    const dp = (t: number) => q.reduceRight((acc, k, i) => (i === 0 ? acc : acc * t + i * k), 0);
+    // Derivatives of y(u) by central differences of the plain solver (in the local t, dt = N du).
+    const y = (u: number) => bezierEase(c, 0, u);
+    for (const e of [0, 1]) {
+      const u = (j + e) / N;
+      expect(Math.abs(p(e) - y(u))).toBeLessThan(1e-15);
+      const h = 1e-6;
+      const slope = ((y(u + h) - y(u - h)) / (2 * h)) / N;
+      expect(Math.abs(dp(e) - slope)).toBeLessThan(1e-8);
+      const curvature = ((y(u + h * 100) - 2 * y(u) + y(u - h * 100)) / (h * 100) ** 2) / (N * N);
+      const ddp = q.reduceRight((acc, k, i) => (i < 2 ? acc : acc * e + i * (i - 1) * k), 0);
+      expect(Math.abs(ddp - curvature)).toBeLessThan(1e-6);
+    }
   });
 
   it('gives the same bits whichever intervals were used first', () => {
@@ -182,33 +212,58 @@ describe('bezierPrepare and bezierEasePrepared', () => {
       const fresh = us.map((u) => bezierEasePrepared(prepared(x1, y1, x2, y2), 0, u));
       const warm = prepared(x1, y1, x2, y2);
       for (const u of [...us].reverse()) bezierEasePrepared(warm, 0, u);
-      for (let j = 0; j < 64; j++) bezierEasePrepared(warm, 0, (j + 0.25) / 64);
+      for (let j = 0; j < N; j++) bezierEasePrepared(warm, 0, (j + 0.25) / N);
       expect(us.map((u) => bezierEasePrepared(warm, 0, u))).toEqual(fresh);
     }), { numRuns: 200 });
   });
 
-  it('certifies no interval next to a flat end of x (ease-in: x2 = 1; ease-out: x1 = 0)', () => {
+  it('certifies neither path next to a flat end of x (ease-in: x2 = 1; ease-out: x1 = 0), the quintic elsewhere', () => {
     const flags = (x1: number, y1: number, x2: number, y2: number) => {
       const c = prepared(x1, y1, x2, y2);
-      for (let j = 0; j < 64; j++) bezierEasePrepared(c, 0, (j + 0.5) / 64);
-      return Array.from(c.subarray(136, 200));
+      for (let j = 0; j < N; j++) bezierEasePrepared(c, 0, (j + 0.5) / N);
+      return Array.from(c.subarray(FLAGS, FLAGS + N));
     };
     const easeIn = flags(0.42, 0, 1, 1);
     const easeOut = flags(0, 0, 0.58, 1);
-    expect(easeIn[63]).toBe(0);
-    expect(easeOut[0]).toBe(0);
-    expect(easeIn.slice(0, 32).every((f) => f === 1)).toBe(true);
-    expect(easeOut.slice(32).every((f) => f === 1)).toBe(true);
+    expect(easeIn[N - 1]).toBe(REFUSED);
+    expect(easeOut[0]).toBe(REFUSED);
+    expect(easeIn.slice(0, N / 2).every((f) => f === POLYNOMIAL)).toBe(true);
+    expect(easeOut.slice(N / 2).every((f) => f === POLYNOMIAL)).toBe(true);
+    // Every CSS preset and the bench's overshooting curve: all but a few intervals by the end flat spots take the quintic.
+    for (const c of [[0.25, 0.1, 0.25, 1], [0.42, 0, 1, 1], [0, 0, 0.58, 1], [0.42, 0, 0.58, 1], [0.3, -0.4, 0.6, 1.5]]) {
+      expect(flags(c[0], c[1], c[2], c[3]).filter((f) => f === POLYNOMIAL).length).toBeGreaterThanOrEqual(N - 8);
+    }
   });
 
-  it('a certified interval agrees with the plain solver to 1e-10 between its samples too', () => {
-    fc.assert(fc.property(curve, fc.integer({ min: 0, max: 63 }), fc.double({ min: 0, max: 1, noNaN: true }), ([x1, y1, x2, y2], j, t) => {
+  it('a quintic interval agrees with the plain solver to 1e-10 between its samples too', () => {
+    let seen = 0;
+    fc.assert(fc.property(curve, fc.integer({ min: 0, max: N - 1 }), fc.double({ min: 0, max: 1, noNaN: true }), ([x1, y1, x2, y2], j, t) => {
       const c = prepared(x1, y1, x2, y2);
-      const u = (j + t) / 64;
-      bezierEasePrepared(c, 0, (j + 0.5) / 64);
-      if (c[136 + j] !== 1 || !(u > 0 && u < 1)) return;
+      const u = (j + t) / N;
+      bezierEasePrepared(c, 0, (j + 0.5) / N);
+      if (c[FLAGS + j] !== POLYNOMIAL || !(u > 0 && u < 1)) return;
+      seen++;
       expect(Math.abs(bezierEasePrepared(c, 0, u) - bezierEase(c, 0, u))).toBeLessThan(1e-10);
     }), { numRuns: 5000 });
+    expect(seen).toBeGreaterThan(1000);
+  });
+
+  it('a refused interval (the checked path) agrees with an independent bisection to 1e-9 (where rounding in x allows it)', () => {
+    // Curves with a flat end of x: x1 = 0 or x2 = 1 exactly, so the intervals by that end are refused.
+    const flatEnd = fc.tuple(unit, fc.double({ min: -1, max: 2, noNaN: true }), unit, fc.double({ min: -1, max: 2, noNaN: true }), fc.boolean())
+      .map(([x1, y1, x2, y2, start]) => (start ? [0, y1, x2, y2] : [x1, y1, 1, y2]));
+    let seen = 0;
+    fc.assert(fc.property(flatEnd, fc.double({ min: 0, max: 1, noNaN: true }), ([x1, y1, x2, y2], t) => {
+      const c = prepared(x1, y1, x2, y2);
+      for (const j of [0, 1, N - 2, N - 1]) {
+        const u = (j + t) / N;
+        bezierEasePrepared(c, 0, u);
+        if (c[FLAGS + j] !== REFUSED || !(u > 0 && u < 1)) continue;
+        seen++;
+        expect(Math.abs(bezierEasePrepared(c, 0, u) - reference(x1, y1, x2, y2, u))).toBeLessThan(tolerance(x1, y1, x2, y2, u));
+      }
+    }), { numRuns: 1000 });
+    expect(seen).toBeGreaterThan(200);
   });
 
   it('agrees with an independent bisection to 1e-9 (where rounding in x allows it)', () => {
@@ -233,8 +288,8 @@ describe('bezierPrepare and bezierEasePrepared', () => {
     fc.assert(fc.property(curve, ([x1, y1, x2, y2]) => {
       const c = prepared(x1, y1, x2, y2);
       expect([bezierEasePrepared(c, 0, 0), bezierEasePrepared(c, 0, 1), bezierEasePrepared(c, 0, -1), bezierEasePrepared(c, 0, 2)]).toEqual([0, 1, 0, 1]);
-      for (let j = 1; j < 64; j++) {
-        const u = j / 64;
+      for (let j = 1; j < N; j++) {
+        const u = j / N;
         expect(Math.abs(bezierEasePrepared(c, 0, u) - reference(x1, y1, x2, y2, u))).toBeLessThan(tolerance(x1, y1, x2, y2, u));
       }
     }), { numRuns: 300 });
