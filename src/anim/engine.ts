@@ -225,16 +225,32 @@ export class Engine {
    */
   update(): Int32Array {
     const changed = this.changedBuf;
+    // Fields read once into locals: the loop makes calls, after which V8 would load each field again.
+    const { order, parents, timelines, versions, dirty, held, modes, localViews, worldBuf, localBuf, worldChanged, clock } = this;
+    const n = this.size;
+    const sceneMode = this.sceneMode;
+    const frameDirty = this.frameDirty;
+    const allDirty = this.allDirty;
     let count = 0;
-    for (let k = 0; k < this.size; k++) {
-      const i = this.order[k];
-      const p = this.parents[i];
-      if (this.updateLocal(i) || (p >= 0 && this.worldChanged[p] === 1)) {
-        if (p < 0) copy(this.worldBuf, 16 * i, this.localBuf, 16 * i);
-        else mulAffine(this.worldBuf, 16 * i, this.worldBuf, 16 * p, this.localBuf, 16 * i);
-        this.worldChanged[i] = 1;
+    for (let k = 0; k < n; k++) {
+      const i = order[k];
+      const p = parents[i];
+      const timeline = timelines[i];
+      let moved: boolean;
+      if (allDirty || dirty[i] === 1 || timeline.version !== versions[i]) moved = this.refreshLocal(i);
+      else if (frameDirty && timeline.size > 1) {
+        // A frame change (the playback path): evaluate in place; the same key held before and after means no change.
+        timeline.evaluateAt(localViews[i], clock, modes[i] ?? sceneMode);
+        const key = timeline.heldKey;
+        moved = !(key >= 0 && key === held[i]);
+        held[i] = key;
+      } else moved = false;
+      if (moved || (p >= 0 && worldChanged[p] === 1)) {
+        if (p < 0) copy(worldBuf, 16 * i, localBuf, 16 * i);
+        else mulAffine(worldBuf, 16 * i, worldBuf, 16 * p, localBuf, 16 * i);
+        worldChanged[i] = 1;
         changed[count++] = i;
-      } else this.worldChanged[i] = 0;
+      } else worldChanged[i] = 0;
     }
     this.frameDirty = false;
     this.allDirty = false;
@@ -312,34 +328,24 @@ export class Engine {
     return out;
   }
 
-  /** Recomputes node i's local matrix if needed; returns whether it may have changed. */
-  private updateLocal(i: number): boolean {
+  /**
+   * Re-evaluates node i's local matrix after its keys, pose or mode changed
+   * (or on the first update); returns whether the matrix changed. Rare, so
+   * it compares: an edit which changes nothing reports nothing.
+   */
+  private refreshLocal(i: number): boolean {
     const timeline = this.timelines[i];
     if (timeline.version !== this.versions[i]) {
       this.versions[i] = timeline.version;
       this.dropPose(i);
-      this.dirty[i] = 1;
     }
-    const forced = this.allDirty || this.dirty[i] === 1;
-    if (!forced && !(this.frameDirty && timeline.size > 1)) return false;
     this.dirty[i] = 0;
-    const mode = this.modes[i] ?? this.sceneMode;
-    if (forced) {
-      // First update, an edit, a pose or a mode change (rare): compare, so
-      // that an edit which changes nothing reports nothing.
-      if (this.posed[i]) copy(scratch, 0, this.poseBuf, 16 * i);
-      else timeline.evaluateAt(scratch, this.clock, mode);
-      this.held[i] = this.posed[i] ? -2 : timeline.heldKey;
-      if (!this.allDirty && same(this.localBuf, 16 * i, scratch)) return false;
-      copy(this.localBuf, 16 * i, scratch, 0);
-      return true;
-    }
-    // A frame change: evaluate in place; the same key held before and after means no change.
-    timeline.evaluateAt(this.localViews[i], this.clock, mode);
-    const held = timeline.heldKey;
-    const unchanged = held >= 0 && held === this.held[i];
-    this.held[i] = held;
-    return !unchanged;
+    if (this.posed[i]) copy(scratch, 0, this.poseBuf, 16 * i);
+    else timeline.evaluateAt(scratch, this.clock, this.modes[i] ?? this.sceneMode);
+    this.held[i] = this.posed[i] ? -2 : timeline.heldKey;
+    if (!this.allDirty && same(this.localBuf, 16 * i, scratch)) return false;
+    copy(this.localBuf, 16 * i, scratch, 0);
+    return true;
   }
 
   private dropPose(i: number): void {

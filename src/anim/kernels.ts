@@ -59,8 +59,13 @@ function polarSlerp(out: Float64Array, d: Float64Array, seg: Segment): void {
   const b = seg.b;
   const t = seg.t;
   const invSin = d[a + ARC + 1];
-  const wa = invSin === 0 ? 1 - t : Math.sin((1 - t) * d[a + ARC]) * invSin;
-  const wb = invSin === 0 ? t : Math.sin(t * d[a + ARC]) * invSin;
+  let wa = 1 - t;
+  let wb = t;
+  if (invSin !== 0) {
+    const angle = d[a + ARC];
+    wa = Math.sin(wa * angle) * invSin;
+    wb = Math.sin(t * angle) * invSin;
+  }
   let x = wa * d[a + Q] + wb * d[b + Q];
   let y = wa * d[a + Q + 1] + wb * d[b + Q + 1];
   let z = wa * d[a + Q + 2] + wb * d[b + Q + 2];
@@ -72,17 +77,30 @@ function polarSlerp(out: Float64Array, d: Float64Array, seg: Segment): void {
   const r00 = 1 - yy - zz, r10 = xy + wz, r20 = xz - wy;
   const r01 = xy - wz, r11 = 1 - xx - zz, r21 = yz + wx;
   const r02 = xz + wy, r12 = yz - wx, r22 = 1 - xx - yy;
-  for (let c = 0; c < 3; c++) {
-    const i = a + S + 3 * c;
-    const j = b + S + 3 * c;
-    const s0 = d[i] + (d[j] - d[i]) * t;
-    const s1 = d[i + 1] + (d[j + 1] - d[i + 1]) * t;
-    const s2 = d[i + 2] + (d[j + 2] - d[i + 2]) * t;
-    out[4 * c] = r00 * s0 + r01 * s1 + r02 * s2;
-    out[4 * c + 1] = r10 * s0 + r11 * s1 + r12 * s2;
-    out[4 * c + 2] = r20 * s0 + r21 * s1 + r22 * s2;
-    out[4 * c + 3] = 0;
-  }
+  const i = a + S;
+  const j = b + S;
+  // The stretch's three columns, unrolled (same operations as a loop over them).
+  let s0 = d[i] + (d[j] - d[i]) * t;
+  let s1 = d[i + 1] + (d[j + 1] - d[i + 1]) * t;
+  let s2 = d[i + 2] + (d[j + 2] - d[i + 2]) * t;
+  out[0] = r00 * s0 + r01 * s1 + r02 * s2;
+  out[1] = r10 * s0 + r11 * s1 + r12 * s2;
+  out[2] = r20 * s0 + r21 * s1 + r22 * s2;
+  out[3] = 0;
+  s0 = d[i + 3] + (d[j + 3] - d[i + 3]) * t;
+  s1 = d[i + 4] + (d[j + 4] - d[i + 4]) * t;
+  s2 = d[i + 5] + (d[j + 5] - d[i + 5]) * t;
+  out[4] = r00 * s0 + r01 * s1 + r02 * s2;
+  out[5] = r10 * s0 + r11 * s1 + r12 * s2;
+  out[6] = r20 * s0 + r21 * s1 + r22 * s2;
+  out[7] = 0;
+  s0 = d[i + 6] + (d[j + 6] - d[i + 6]) * t;
+  s1 = d[i + 7] + (d[j + 7] - d[i + 7]) * t;
+  s2 = d[i + 8] + (d[j + 8] - d[i + 8]) * t;
+  out[8] = r00 * s0 + r01 * s1 + r02 * s2;
+  out[9] = r10 * s0 + r11 * s1 + r12 * s2;
+  out[10] = r20 * s0 + r21 * s1 + r22 * s2;
+  out[11] = 0;
   out[12] = d[a + T] + (d[b + T] - d[a + T]) * t;
   out[13] = d[a + T + 1] + (d[b + T + 1] - d[a + T + 1]) * t;
   out[14] = d[a + T + 2] + (d[b + T + 2] - d[a + T + 2]) * t;
