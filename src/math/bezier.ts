@@ -4,8 +4,8 @@
 // returning y(s). Curves are stored as six polynomial coefficients,
 //   x(s) = ((ax·s + bx)·s + cx)·s,  y(s) = ((ay·s + by)·s + cy)·s,
 // at an offset in any number array; the prepared form (bezierPrepare) adds
-// a table of s at u = j/256, one flag per interval and room for a quintic
-// per interval. An interval's first use decides its flag (certify):
+// a table of s at u = j/256 and per interval a block of a flag and a
+// quintic. An interval's first use decides its flag (certify):
 // POLYNOMIAL when the quintic Hermite of y(u) over it (matching y, dy/du and
 // d²y/du² at both ends, from the table's s) gives the plain solver's y to
 // 1e-12 at 17 samples across it; evaluating it is then five multiply-adds.
@@ -33,8 +33,8 @@
 // interval (all but 0-7 of the 256 for the CSS presets) a table lookup and
 // five multiply-adds; otherwise one Newton step and one more residual,
 // rarely the loop; no allocation. Preparing costs 257 plain solves;
-// certifying an interval 17 more, once each. A prepared curve is 2,055
-// numbers (16 KB), one per distinct curve (anim/ease.ts shares them).
+// certifying an interval 17 more, once each. A prepared curve is 2,311
+// numbers (18 KB), one per distinct curve (anim/ease.ts shares them).
 
 /** Numbers a curve takes in a coefficient array. */
 export const BEZIER_COEFFICIENTS = 6;
@@ -131,12 +131,16 @@ export const BEZIER_TABLE_INTERVALS = 256;
 const N = BEZIER_TABLE_INTERVALS;
 /** Offset of the table in a prepared curve: s at each of the N + 1 nodes u = j / N. */
 const TABLE = BEZIER_COEFFICIENTS;
-/** Offset of the per-interval flags: POLYNOMIAL, REFUSED, or UNCHECKED until the interval is first used. */
-const FLAGS = TABLE + N + 1;
-/** Offset of the per-interval polynomials: y in the interval's local t as 6 power-basis coefficients. */
-const POLY = FLAGS + N;
-/** Numbers a prepared curve takes: the coefficients, the node table, one flag and one quintic per interval. */
-export const BEZIER_PREPARED = POLY + 6 * N;
+/**
+ * Offset of the per-interval blocks, BLOCK numbers each (one cache line):
+ * the flag (POLYNOMIAL, REFUSED, or UNCHECKED until the interval is first
+ * used), then the quintic of y in the interval's local t (6 power-basis
+ * coefficients), then one unused number.
+ */
+const BLOCKS = TABLE + N + 1;
+const BLOCK = 8;
+/** Numbers a prepared curve takes: the coefficients, the node table, one block per interval. */
+export const BEZIER_PREPARED = BLOCKS + BLOCK * N;
 /** The checked path's Newton step must be this small for its derivative to stand for the root's. */
 const GUESS_STEP = 1e-6;
 const POLYNOMIAL = 3;
@@ -161,19 +165,19 @@ export function bezierPrepare<T extends { [i: number]: number }>(out: T, o: numb
   bezierCoefficients(out, o, x1, y1, x2, y2);
   const x = [out[o], out[o + 1], out[o + 2]];
   for (let j = 0; j <= N; j++) out[o + TABLE + j] = bezierSolve(x, 0, j / N);
-  for (let j = 0; j < N; j++) out[o + FLAGS + j] = UNCHECKED;
+  for (let j = 0; j < N; j++) out[o + BLOCKS + BLOCK * j] = UNCHECKED;
   return out;
 }
 
 /** Decides and returns the flag of interval j of the prepared curve at c[o..] (bezierPrepare leaves it UNCHECKED). */
 function certify(c: { [i: number]: number }, o: number, j: number): number {
   writeQuintic(c, o, j);
-  c[o + FLAGS + j] = POLYNOMIAL;
+  c[o + BLOCKS + BLOCK * j] = POLYNOMIAL;
   for (let k = 0; k <= CERTIFY_SAMPLES; k++) {
     const u = (j + Math.min(k / CERTIFY_SAMPLES, 1 - 2 ** -20)) / N;
     if (!(u > 0 && u < 1)) continue;
     const fast = bezierEasePrepared(c as ArrayLike<number>, o, u);
-    if (!(Math.abs(fast - bezierEase(c as ArrayLike<number>, o, u)) <= CERTIFY_TOLERANCE)) return (c[o + FLAGS + j] = REFUSED);
+    if (!(Math.abs(fast - bezierEase(c as ArrayLike<number>, o, u)) <= CERTIFY_TOLERANCE)) return (c[o + BLOCKS + BLOCK * j] = REFUSED);
   }
   return POLYNOMIAL;
 }
@@ -195,7 +199,7 @@ function writeQuintic(c: { [i: number]: number }, o: number, j: number): void {
   });
   const [[p0, v0, a0], [p1, v1, a1]] = ends;
   const dp = p1 - p0;
-  const q = o + POLY + 6 * j;
+  const q = o + BLOCKS + BLOCK * j + 1;
   c[q] = p0;
   c[q + 1] = v0;
   c[q + 2] = a0 / 2;
@@ -236,11 +240,11 @@ export function bezierEaseAt(ref: { t: number }, c: ArrayLike<number>, o: number
   const f = u * N;
   const j = f | 0;
   const t = f - j;
-  let flag = c[o + FLAGS + j];
+  const q = o + BLOCKS + BLOCK * j;
+  let flag = c[q];
   if (flag === UNCHECKED) flag = certify(c as { [i: number]: number }, o, j);
   if (flag === POLYNOMIAL) {
-    const q = o + POLY + 6 * j;
-    ref.t = c[q] + t * (c[q + 1] + t * (c[q + 2] + t * (c[q + 3] + t * (c[q + 4] + t * c[q + 5]))));
+    ref.t = c[q + 1] + t * (c[q + 2] + t * (c[q + 3] + t * (c[q + 4] + t * (c[q + 5] + t * c[q + 6]))));
     return;
   }
   const p = o + TABLE + j;

@@ -39,10 +39,13 @@ function tolerance(x1: number, y1: number, x2: number, y2: number, u: number): n
   return 1e-9 + Math.abs(dbern(y1, y2, s) / dbern(x1, x2, s)) * 1e-15;
 }
 
-/** The prepared layout (math/bezier.ts): coefficients, the node table, a flag per interval, a quintic per interval. */
+/** The prepared layout (math/bezier.ts): coefficients, the node table, then per interval 8 numbers: its flag, its quintic, one unused. */
 const N = BEZIER_TABLE_INTERVALS;
-const FLAGS = BEZIER_COEFFICIENTS + N + 1;
-const POLY = FLAGS + N;
+const BLOCKS = BEZIER_COEFFICIENTS + N + 1;
+/** Interval j's flag in a prepared curve at offset o. */
+const flagAt = (c: Float64Array, j: number, o = 0) => c[o + BLOCKS + 8 * j];
+/** Every interval's flag. */
+const flagsOf = (c: Float64Array, o = 0) => Array.from({ length: N }, (_, j) => flagAt(c, j, o));
 /** The flag values of math/bezier.ts. */
 const [REFUSED, UNCHECKED, POLYNOMIAL] = [0, 2, 3];
 const coefficients = (x1: number, y1: number, x2: number, y2: number) => bezierCoefficients(new Float64Array(6), 0, x1, y1, x2, y2);
@@ -176,12 +179,12 @@ describe('bezierPrepare and bezierEasePrepared', () => {
     expect(bezierPrepare(out, 3, 0.42, 0, 0.58, 1)).toBe(out);
     expect(Array.from(out.subarray(3, 9))).toEqual(Array.from(coefficients(0.42, 0, 0.58, 1)));
     expect(N).toBe(256);
-    expect(BEZIER_PREPARED).toBe(6 + (N + 1) + N + 6 * N);
+    expect(BEZIER_PREPARED).toBe(6 + (N + 1) + 8 * N);
     expect([out[3 + 6], out[3 + 6 + N / 2], out[3 + 6 + N]]).toEqual([0, 0.5, 1]);
     // Flags are decided on first use; ease-in-out is smooth everywhere, so every interval takes its quintic.
-    expect(Array.from(out.subarray(3 + FLAGS, 3 + FLAGS + N)).every((f) => f === UNCHECKED)).toBe(true);
+    expect(flagsOf(out, 3).every((f) => f === UNCHECKED)).toBe(true);
     for (let j = 0; j < N; j++) bezierEasePrepared(out, 3, (j + 0.5) / N);
-    expect(Array.from(out.subarray(3 + FLAGS, 3 + FLAGS + N)).every((f) => f === POLYNOMIAL)).toBe(true);
+    expect(flagsOf(out, 3).every((f) => f === POLYNOMIAL)).toBe(true);
   });
 
   it("an interval's quintic meets y, dy/du and d²y/du² of the curve at both ends", () => {
@@ -189,8 +192,8 @@ describe('bezierPrepare and bezierEasePrepared', () => {
     const c = prepared(x1, y1, x2, y2);
     const j = 100;
     bezierEasePrepared(c, 0, (j + 0.5) / N);
-    expect(c[FLAGS + j]).toBe(POLYNOMIAL);
-    const q = Array.from(c.subarray(POLY + 6 * j, POLY + 6 * j + 6));
+    expect(flagAt(c, j)).toBe(POLYNOMIAL);
+    const q = Array.from(c.subarray(BLOCKS + 8 * j + 1, BLOCKS + 8 * j + 7));
     const p = (t: number) => q.reduceRight((acc, k) => acc * t + k, 0);
     const dp = (t: number) => q.reduceRight((acc, k, i) => (i === 0 ? acc : acc * t + i * k), 0);
     // Derivatives of y(u) by central differences of the plain solver (in the local t, dt = N du).
@@ -221,7 +224,7 @@ describe('bezierPrepare and bezierEasePrepared', () => {
     const flags = (x1: number, y1: number, x2: number, y2: number) => {
       const c = prepared(x1, y1, x2, y2);
       for (let j = 0; j < N; j++) bezierEasePrepared(c, 0, (j + 0.5) / N);
-      return Array.from(c.subarray(FLAGS, FLAGS + N));
+      return flagsOf(c);
     };
     const easeIn = flags(0.42, 0, 1, 1);
     const easeOut = flags(0, 0, 0.58, 1);
@@ -241,7 +244,7 @@ describe('bezierPrepare and bezierEasePrepared', () => {
       const c = prepared(x1, y1, x2, y2);
       const u = (j + t) / N;
       bezierEasePrepared(c, 0, (j + 0.5) / N);
-      if (c[FLAGS + j] !== POLYNOMIAL || !(u > 0 && u < 1)) return;
+      if (flagAt(c, j) !== POLYNOMIAL || !(u > 0 && u < 1)) return;
       seen++;
       expect(Math.abs(bezierEasePrepared(c, 0, u) - bezierEase(c, 0, u))).toBeLessThan(1e-10);
     }), { numRuns: 5000 });
@@ -258,7 +261,7 @@ describe('bezierPrepare and bezierEasePrepared', () => {
       for (const j of [0, 1, N - 2, N - 1]) {
         const u = (j + t) / N;
         bezierEasePrepared(c, 0, u);
-        if (c[FLAGS + j] !== REFUSED || !(u > 0 && u < 1)) continue;
+        if (flagAt(c, j) !== REFUSED || !(u > 0 && u < 1)) continue;
         seen++;
         expect(Math.abs(bezierEasePrepared(c, 0, u) - reference(x1, y1, x2, y2, u))).toBeLessThan(tolerance(x1, y1, x2, y2, u));
       }
