@@ -2,7 +2,7 @@
 // any lazy import stays within 60 KiB gzipped (level 9). A size, not a timing:
 // it does not depend on the machine's speed. Heavy, rarely used parts (glTF,
 // video, zip, the dope sheet and graph editor panels, ...) must load on demand.
-import { mkdtempSync, rmSync } from 'node:fs';
+import { mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
@@ -17,5 +17,9 @@ describe('studio first load', () => {
     const detail = Object.entries(size.byFile).map(([f, gz]) => `${f} ${kib(gz)} KiB`).join(', ');
     expect(size.files, detail).toBeGreaterThan(0);
     expect(size.gzip, `first load ${kib(size.gzip)} KiB: ${detail}`).toBeLessThanOrEqual(FIRST_LOAD_BUDGET_KIB * 1024);
+    // The export controls load right after start, in a chunk of their own.
+    const firstLoad = Object.keys(size.byFile).map((f) => readFileSync(join(dir, f), 'utf8')).join('\n');
+    expect(firstLoad).not.toContain('export-progress');
+    expect(readdirSync(join(dir, 'assets')).some((f) => f.endsWith('.js') && readFileSync(join(dir, 'assets', f), 'utf8').includes('export-progress'))).toBe(true);
   });
 });
