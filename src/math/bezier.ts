@@ -228,22 +228,30 @@ const held = { t: 0 };
  * is boxed even where the JIT does not inline.
  */
 export function bezierEaseAt(ref: { t: number }, c: ArrayLike<number>, o: number): void {
+  // Kept small so the JIT inlines it into per-frame loops: the quintic here, the rest in easeUnchecked.
   const u = ref.t;
-  if (!(u > 0)) {
-    ref.t = 0;
-    return;
-  }
-  if (u >= 1) {
-    ref.t = 1;
-    return;
-  }
+  if (u > 0 && u < 1) {
+    const f = u * N;
+    const j = f | 0;
+    const q = o + BLOCKS + BLOCK * j;
+    if (c[q] === POLYNOMIAL) {
+      const t = f - j;
+      ref.t = c[q + 1] + t * (c[q + 2] + t * (c[q + 3] + t * (c[q + 4] + t * (c[q + 5] + t * c[q + 6]))));
+    } else easeUnchecked(ref, c, o, j);
+  } else ref.t = u >= 1 ? 1 : 0;
+}
+
+/**
+ * bezierEaseAt in interval j when its flag is not POLYNOMIAL: decides an
+ * UNCHECKED flag first (certify), then the quintic or, in a REFUSED
+ * interval, a guess between the table's nodes and the checked solve.
+ */
+function easeUnchecked(ref: { t: number }, c: ArrayLike<number>, o: number, j: number): void {
+  const u = ref.t;
   const f = u * N;
-  const j = f | 0;
   const t = f - j;
   const q = o + BLOCKS + BLOCK * j;
-  let flag = c[q];
-  if (flag === UNCHECKED) flag = certify(c as { [i: number]: number }, o, j);
-  if (flag === POLYNOMIAL) {
+  if (c[q] === UNCHECKED && certify(c as { [i: number]: number }, o, j) === POLYNOMIAL) {
     ref.t = c[q + 1] + t * (c[q + 2] + t * (c[q + 3] + t * (c[q + 4] + t * (c[q + 5] + t * c[q + 6]))));
     return;
   }
