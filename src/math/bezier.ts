@@ -236,7 +236,9 @@ export function bezierEaseAt(ref: { t: number }, c: ArrayLike<number>, o: number
     const q = o + BLOCKS + BLOCK * j;
     if (c[q] === POLYNOMIAL) {
       const t = f - j;
-      ref.t = c[q + 1] + t * (c[q + 2] + t * (c[q + 3] + t * (c[q + 4] + t * (c[q + 5] + t * c[q + 6]))));
+      const t2 = t * t;
+      // Estrin's scheme: three independent pairs, so the result waits on ~3 multiply-adds, not 5.
+      ref.t = c[q + 1] + c[q + 2] * t + t2 * (c[q + 3] + c[q + 4] * t + t2 * (c[q + 5] + c[q + 6] * t));
     } else easeUnchecked(ref, c, o, j);
   } else ref.t = u >= 1 ? 1 : 0;
 }
@@ -252,7 +254,8 @@ function easeUnchecked(ref: { t: number }, c: ArrayLike<number>, o: number, j: n
   const t = f - j;
   const q = o + BLOCKS + BLOCK * j;
   if (c[q] === UNCHECKED && certify(c as { [i: number]: number }, o, j) === POLYNOMIAL) {
-    ref.t = c[q + 1] + t * (c[q + 2] + t * (c[q + 3] + t * (c[q + 4] + t * (c[q + 5] + t * c[q + 6]))));
+    ref.t = u; // certify evaluates samples, maybe through this same ref (bezierEasePrepared's)
+    bezierEaseAt(ref, c, o);
     return;
   }
   const p = o + TABLE + j;

@@ -14,7 +14,7 @@
 // eased matrices by at most 5.8e-11 (of 1.5 million numbers, 107,507
 // changed in their last bits; step mode's digests stayed the same); and a
 // third time, on purpose, when the solver gained per-interval quintics
-// (256 intervals): at most 5.0e-11 (120,785 of 1,539,840 numbers; step
+// (256 intervals): at most 5.0e-11 (121,475 of 1,539,840 numbers; step
 // unchanged). Accuracy itself is checked apart from this snapshot, against
 // the plain solver, in tests/anim/eased.test.ts.
 // Never regenerate it to make a failing test pass: a difference means eased
