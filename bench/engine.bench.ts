@@ -4,9 +4,10 @@
 // position / quaternion / scale tracks on 1,000 Object3Ds plus
 // scene.updateMatrixWorld(): same objects, same hierarchy, same frames.
 // The same scene with every key eased (the four CSS presets and an
-// overshooting custom curve, in turn) runs in each mode too, against the
-// linear scene in the same rounds: eased ns/object over linear is the cost
-// of easing (the goal: at most 1.2x).
+// overshooting custom curve, in turn) runs in each mode too: the eases are
+// switched on and off on the same timelines between alternating chunks, so
+// eased and linear evaluation read the same memory, and eased ns/object over
+// linear is the cost of easing (the goal: at most 1.2x).
 // Reports ns per object per frame (best of interleaved rounds, each loop
 // timed in process CPU time after a full GC, so other processes' load and
 // garbage from the previous loop do not land on it), the three.js ratio as
@@ -74,24 +75,61 @@ function keyInput(m: Float64Array, p: Pose, k: number, ease: Ease) {
 }
 
 /**
- * The linear scene and the eased scene (the same poses), their timelines
- * built interleaved, object by object, so that neither gets the better heap
- * placement: built one after the other, the first ran up to ~10% faster in
- * some runs even in step mode, which ignores eases. Step's eased / linear is
- * the control (1.0 if placement and noise are even); on this 2-core VM it
- * has read 0.94-1.14 between runs. The plain rows and the three.js ratio
- * come from a linear scene built on its own, as the studio builds one.
+ * Gives every key of the engine's timelines the eased scene's ease (key k of
+ * object i: EASES[(i + k) % 5]) or, with eased false, linear again, then
+ * updates once. A timeline re-packs into the arrays it already has, so
+ * eased and linear playback of one engine read the same memory: built as
+ * two scenes, the first-built had run up to ~10% faster even in step mode,
+ * which ignores eases, and that was charged to easing.
  */
-function buildPair(all: Pose[][]): [Engine, Engine] {
-  const m = new Float64Array(16);
-  const linear: EngineNode[] = [];
-  const eased: EngineNode[] = [];
-  all.forEach((keys, i) => {
-    linear.push({ name: `o${i}`, parent: parentOf(i), mode: null, timeline: new Timeline(keys.map((p, k) => keyInput(m, p, k, 'linear'))) });
-    eased.push({ name: `o${i}`, parent: parentOf(i), mode: null, timeline: new Timeline(keys.map((p, k) => keyInput(m, p, k, EASES[(i + k) % EASES.length]))) });
-  });
-  const options = { start: 0, end: (KEYS - 1) * SPACING, fps: FPS, mode: 'polar-slerp' as Mode };
-  return [new Engine(linear, options), new Engine(eased, options)];
+function setEases(engine: Engine, eased: boolean): void {
+  for (let i = 0; i < engine.size; i++) {
+    const timeline = engine.timelineOf(i);
+    timeline.frames().forEach((frame, k) => timeline.setEase(frame, eased ? EASES[(i + k) % EASES.length] : 'linear'));
+  }
+  engine.update();
+}
+
+/** Chunks per round of the eased / linear comparison, and frames per chunk. */
+const EASE_CHUNKS = 10;
+const EASE_FRAMES = 200;
+
+/**
+ * Eased / linear on one engine in `mode`: per round, EASE_CHUNKS pairs of
+ * chunks (eases off, then on; a GC before each chunk), CPU time summed per
+ * side; the per-round ratios and each side's best ns per object.
+ */
+function easeRatios(engine: Engine, mode: Mode): { ratios: number[]; linear: number; eased: number } {
+  engine.setMode(mode);
+  const play = (k: number) => {
+    engine.setFrame(frameAt(k));
+    engine.update();
+  };
+  for (const eased of [false, true]) {
+    setEases(engine, eased);
+    for (let k = 0; k < 1000; k++) play(k);
+  }
+  const ratios: number[] = [];
+  let linear = Infinity;
+  let eased = Infinity;
+  for (let r = 0; r < ROUNDS; r++) {
+    const time = [0, 0];
+    for (let c = 0; c < EASE_CHUNKS; c++) {
+      const k0 = (r * EASE_CHUNKS + c) * EASE_FRAMES;
+      for (const side of [0, 1]) {
+        setEases(engine, side === 1);
+        collect();
+        const t0 = cpuNs();
+        for (let k = k0; k < k0 + EASE_FRAMES; k++) play(k);
+        time[side] += cpuNs() - t0;
+      }
+    }
+    ratios.push(time[1] / time[0]);
+    linear = Math.min(linear, time[0] / (EASE_CHUNKS * EASE_FRAMES * engine.size));
+    eased = Math.min(eased, time[1] / (EASE_CHUNKS * EASE_FRAMES * engine.size));
+  }
+  setEases(engine, false);
+  return { ratios, linear, eased };
 }
 
 /** The linear scene on its own, as the studio builds one (its rows and the three.js ratio). */
@@ -274,40 +312,24 @@ export async function run(): Promise<BenchReport> {
   const loadBefore = loadavg()[0];
   const all = poses(random(42));
   const engine = buildEngine(all);
-  const [pairLinear, pairEased] = buildPair(all);
   const three = buildThree(all);
   const modes = {} as Record<Mode, { nsPerObject: number; bytesPerFrame: number }>;
-  const eased = {} as Record<Mode, { nsPerObject: number; bytesPerFrame: number; ratio: number; pairedMedian: number; pairedRange: number[] }>;
+  const eased = {} as Record<Mode, { nsPerObject: number; linearNsPerObject: number; bytesPerFrame: number; ratio: number; range: number[] }>;
   const play = (e: Engine, mode: Mode): Loop => (k) => {
     e.setMode(mode);
     e.setFrame(frameAt(k));
     e.update();
   };
-  const loops: Loop[] = [...MODES.map((mode) => play(engine, mode)), ...MODES.map((mode) => play(pairEased, mode))];
+  const loops: Loop[] = MODES.map((mode) => play(engine, mode));
   const THREE_LOOP = loops.length;
   loops.push((k) => {
     three.mixer.setTime(frameAt(k) / FPS);
     three.scene.updateMatrixWorld();
   });
-  loops.push(...MODES.map((mode) => play(pairLinear, mode)));
-  const PAIR_LINEAR = THREE_LOOP + 1;
   const results = measureAll(loops);
   const rows: BenchReport['rows'] = MODES.map((mode, i) => {
     modes[mode] = { nsPerObject: round(results[i].nsPerObject), bytesPerFrame: results[i].bytesPerFrame };
     return { engine: 'inbetween', mode, 'ns/object': results[i].nsPerObject, 'bytes/frame': results[i].bytesPerFrame, 'eased / linear': '' };
-  });
-  MODES.forEach((mode, i) => {
-    const r = results[MODES.length + i];
-    const ratio = round(r.nsPerObject / results[PAIR_LINEAR + i].nsPerObject);
-    const paired = pairedRatios(loops[PAIR_LINEAR + i], loops[MODES.length + i]);
-    const pairedMedian = round(median(paired));
-    const pairedRange = [round(Math.min(...paired)), round(Math.max(...paired))];
-    eased[mode] = { nsPerObject: round(r.nsPerObject), bytesPerFrame: r.bytesPerFrame, ratio, pairedMedian, pairedRange };
-    rows.push({ engine: 'inbetween, every key eased', mode, 'ns/object': r.nsPerObject, 'bytes/frame': r.bytesPerFrame, 'eased / linear': `${ratio}x; paired ${pairedMedian}x (${pairedRange[0]}-${pairedRange[1]})` });
-  });
-  MODES.forEach((mode, i) => {
-    const r = results[PAIR_LINEAR + i];
-    rows.push({ engine: 'inbetween, linear, built beside the eased', mode, 'ns/object': r.nsPerObject, 'bytes/frame': r.bytesPerFrame, 'eased / linear': '' });
   });
   const t = results[THREE_LOOP];
   rows.push({ engine: 'three.js AnimationMixer', mode: 'linear + slerp', 'ns/object': t.nsPerObject, 'bytes/frame': t.bytesPerFrame, 'eased / linear': '' });
@@ -316,6 +338,18 @@ export async function run(): Promise<BenchReport> {
   const perRound = pairedRatios(loops[polar], loops[THREE_LOOP]);
   const threeRatioMedian = round(median(perRound));
   const threeRatioRange = [round(Math.min(...perRound)), round(Math.max(...perRound))];
+  // Easing: one more scene of the same poses, its eases switched on and off between chunks.
+  const toggled = buildEngine(all);
+  for (const mode of MODES) {
+    const r = easeRatios(toggled, mode);
+    setEases(toggled, true);
+    const bytesPerFrame = allocated(play(toggled, mode));
+    setEases(toggled, false);
+    const ratio = round(median(r.ratios));
+    const range = [round(Math.min(...r.ratios)), round(Math.max(...r.ratios))];
+    eased[mode] = { nsPerObject: round(r.eased), linearNsPerObject: round(r.linear), bytesPerFrame, ratio, range };
+    rows.push({ engine: 'inbetween, every key eased', mode, 'ns/object': r.eased, 'bytes/frame': bytesPerFrame, 'eased / linear': `${ratio}x (${range[0]}-${range[1]}) over ${round(r.linear)} ns linear` });
+  }
   const flat = flatness(random(7));
   const flatRatio = round(Math.max(...flat.map((f) => f.nsPerObject)) / Math.min(...flat.map((f) => f.nsPerObject)));
   FLAT_KEYS.forEach((keys, j) => rows.push({
@@ -328,7 +362,7 @@ export async function run(): Promise<BenchReport> {
     notes: [
       `three.js ratio (our polar-slerp speed / three.js speed): best rounds ${threeRatio}x; median of ${ROUNDS} paired rounds (the two loops alternating in ${PAIR_CHUNKS} chunks of ${PAIR_FRAMES} frames) ${threeRatioMedian}x (range ${threeRatioRange[0]}x to ${threeRatioRange[1]}x)`,
       `keys per timeline, 10 to 10,000: slowest / fastest ns/object = ${flatRatio}x (goal <= 1.3x)`,
-      `eased: keys cycle through ${EASES.map((e) => JSON.stringify(e)).join(', ')}; each eased row is over the linear scene built beside it, object by object (same heap placement); step ignores eases (its ratio is the control); "paired": median (range) of ${ROUNDS} rounds in which the eased and linear loops alternate in ${PAIR_CHUNKS} chunks of ${PAIR_FRAMES} frames, as for three.js; the goal is eased / linear <= 1.2x`,
+      `eased: keys cycle through ${EASES.map((e) => JSON.stringify(e)).join(', ')}; eased / linear is the median (range) of ${ROUNDS} rounds, each ${EASE_CHUNKS} pairs of ${EASE_FRAMES}-frame chunks with the eases off, then on, on the same timelines (a GC before each chunk); step ignores eases (its ratio is the control); the goal is eased / linear <= 1.2x`,
       `load average (1 min) ${round(loadBefore)} at the start, ${round(loadavg()[0])} at the end, on ${availableParallelism()} cores`,
       `ns/object: best of ${ROUNDS} interleaved rounds in process CPU time, a full GC before each; bytes/frame: all allocations in the frame loop (sampling heap profiler, 2,000 frames)`,
     ],
