@@ -14,7 +14,8 @@ import { runAction } from './ui/actions/actions';
 import type { ActionHost, ViewControl } from './ui/actions/host';
 import { FileFeatures } from './ui/files/filefeatures';
 import { DropZone } from './ui/files/files';
-import { DEFAULT_SCENE, type download, listExamples } from './ui/files/loader';
+import type { EarlyOpen } from './ui/files/early';
+import { DEFAULT_SCENE, listExamples } from './ui/files/loader';
 import type { SceneFiles } from './ui/files/open';
 import { FlyKeys } from './ui/input/fly';
 import { attachKeyboard } from './ui/input/keyboard';
@@ -151,17 +152,18 @@ export class Studio implements ActionHost {
 
   /**
    * Opens the start scene (`?scene=`, else this tab's autosave, else the
-   * default example) and starts the loop. `fetched`: the `?scene=` URL's
-   * fetch, when the page entry began it before building the studio.
+   * default example) and starts the loop. `early`: the `?scene=` URL's
+   * load on the parse worker, when the page entry began it before building
+   * the studio (early.ts).
    */
-  async start(search: string, fetched?: ReturnType<typeof download>): Promise<void> {
+  async start(search: string, early?: EarlyOpen): Promise<void> {
     const url = new URLSearchParams(search).get('scene');
-    const prepared = url ? this.files.prepareUrl(url, fetched) : undefined; // a big body parses while the rest starts
+    const ready = url && early ? this.files.prepareEarly(early) : undefined; // the worker fetches and parses while the rest starts
     void listExamples().then((list) => this.toolbar.setExamples(list));
     void this.tool.load().then(() => this.requestDraw()); this.inspector.preload(); // pointer half now, inspector fields at idle
     this.keeper = await WorkKeeper.open(this.store, (st) => this.autosaveView.show(st));
     const errors: string[] = [];
-    if (url) errors.push(...(await this.files.loadUrl(url, prepared)) ?? []);
+    if (url) errors.push(...(await (ready ? this.files.loadEarly(url, ready) : this.files.loadUrl(url))) ?? []);
     else {
       const r = await this.keeper.restore((text, name) => this.files.parseOffPage(text, name)); // big bases parse on the worker
       if (r.kind === 'restored') this.status.show([r.message, ...r.warnings].join(' '), 6000);

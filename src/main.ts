@@ -1,20 +1,20 @@
 // Page entry of the studio (index.html): styles, the Studio, the start scene
-// (a `?scene=` URL fetched from the first moment).
+// (a `?scene=` URL fetched and parsed by the parse worker from the first moment).
 // Invariants: a page without WebGL2 (or without storage) still explains
 // itself in text instead of failing silently.
 // Cost: one Studio per page.
 import './styles/studio.css';
 import { Studio } from './app';
-import { download } from './ui/files/loader';
+import { openEarly } from './ui/files/early';
 
-// A `?scene=` file starts downloading now, while the studio builds (a big
-// scene's body takes longer to arrive than the studio takes to start).
+// A `?scene=` file is fetched and parsed by the parse worker from now on,
+// while the studio builds on this thread (early.ts).
 const scene = new URLSearchParams(location.search).get('scene');
-const fetched = scene ? download(scene) : undefined;
+const early = scene ? openEarly(scene) : undefined;
 
 try {
   const studio = new Studio(document.body);
-  void studio.start(location.search, fetched);
+  void studio.start(location.search, early);
 } catch (err) {
   const message = document.createElement('p');
   message.className = 'fatal';

@@ -37,41 +37,22 @@ export async function fetchBlob(url: string): Promise<{ ok: true; blob: Blob } |
  * downloading), or fetchBlob's error message for a failed request, an HTTP
  * error or an HTML page.
  */
-export async function fetchBody(url: string): Promise<{ ok: true; response: Response } | FetchFailure> {
+export function fetchBody(url: string): Promise<{ ok: true; response: Response } | FetchFailure> {
+  return fetchAs(url, url);
+}
+
+/** fetchBody for `url`, its messages naming `label` (the parse worker fetches an absolute URL for a page-relative one). */
+export async function fetchAs(url: string, label: string): Promise<{ ok: true; response: Response } | FetchFailure> {
   try {
     const response = await fetch(url, { cache: 'no-cache' });
-    if (!response.ok) return { ok: false, message: `${url}: could not load (HTTP ${response.status} ${response.statusText})` };
+    if (!response.ok) return { ok: false, message: `${label}: could not load (HTTP ${response.status} ${response.statusText})` };
     if (/text\/html/i.test(response.headers.get('content-type') ?? '')) {
-      return { ok: false, message: `${url}: could not load (the server sent an HTML page, not a scene file; is the address right?)` };
+      return { ok: false, message: `${label}: could not load (the server sent an HTML page, not a scene file; is the address right?)` };
     }
     return { ok: true, response };
   } catch (err) {
-    return loadFailure(url, err);
+    return loadFailure(label, err);
   }
-}
-
-/** A body downloading: `blob` collects it on the page; `stream` (null when the response has no stream) is a second reading of it. */
-export interface Download {
-  readonly blob: Promise<Blob>;
-  readonly stream: ReadableStream<Uint8Array> | null;
-  /** The Content-Length, NaN when not given. */
-  readonly size: number;
-}
-
-/**
- * fetchBody, its body then read at once into a Blob, and teed: the other
- * half (`stream`) buffers until someone reads it or cancels it. Used for the
- * start scene, fetched before the studio is built: the download never waits
- * for the page to be ready to read it.
- */
-export async function download(url: string): Promise<({ ok: true } & Download) | FetchFailure> {
-  const r = await fetchBody(url);
-  if (!r.ok) return r;
-  const body = r.response.body;
-  const [mine, stream] = body ? body.tee() : [null, null];
-  const blob = mine ? new Response(mine).blob() : r.response.blob();
-  blob.catch(() => {}); // reported by whoever awaits it
-  return { ok: true, blob, stream, size: Number(r.response.headers.get('content-length') ?? Number.NaN) };
 }
 
 /** The message for a fetch that failed (also while reading the body). */

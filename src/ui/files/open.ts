@@ -4,7 +4,9 @@
 // session. Two paths, one result: loadText parses on the main thread, at once
 // (small scenes, the legacy autosave); file open, drop and URL loads go
 // through loadTextAsync, which sends texts over WORKER_TEXT_CHARS to the
-// parse worker (parser.ts) so a big scene does not freeze the page.
+// parse worker (parser.ts) so a big scene does not freeze the page; the
+// `?scene=` start scene is fetched and parsed by the worker itself from the
+// page's first moment (early.ts; prepareEarly, loadEarly).
 // Invariants: a failed load reports `FILE: path: problem` lines (the same on
 // both paths) and leaves the current session exactly as it was; when loads
 // overlap, only the latest one started installs (an older one finishing
@@ -16,8 +18,11 @@ import { formatErrors, parseScene, type Scene, type SceneError } from '../../sce
 import type { InstallOptions, SessionStore } from '../session/store';
 import { sceneFileName } from '../widgets/format';
 import { downloadText } from './files';
-import { type FetchFailure, baseName, download, loadFailure } from './loader';
-import type { ParseOutcome } from './parser';
+import { type FetchFailure, baseName, fetchBlob } from './loader';
+import type { EarlyReply, ParseOutcome } from './parser';
+
+/** What the worker's own load of the start scene gives (parser.ts parseEarly). */
+type EarlyOutcome = ParseOutcome | FetchFailure | null;
 
 /** Texts longer than this (in UTF-16 units, about 1 MB) are parsed on the worker by loadTextAsync. */
 export const WORKER_TEXT_CHARS = 1 << 20;
@@ -29,9 +34,6 @@ export interface FileMessages {
   /** Shows a transient confirmation. */
   status(message: string, ms?: number): void;
 }
-
-/** A URL being loaded (SceneFiles.prepareUrl): a failure, or its body and, for a big one, its parse under way. */
-export type PreparedUrl = FetchFailure | { ok: true; blob: Promise<Blob>; parsed: Promise<ParseOutcome> | null };
 
 /** Loads into and saves out of a session store. */
 export class SceneFiles {
@@ -61,40 +63,36 @@ export class SceneFiles {
     this.report(await this.loadUrl(url), url);
   }
 
-  /**
-   * Starts loading a URL without installing anything: `fetched` is its
-   * download already under way (the start scene's, begun before the studio
-   * was built), else a new one. A big body (or one of unknown size) starts
-   * parsing on the worker at once, as it arrives; a small one waits for
-   * loadUrl, to be read as a whole like a file.
-   */
-  async prepareUrl(url: string, fetched?: ReturnType<typeof download>): Promise<PreparedUrl> {
-    const r = await (fetched ?? download(url));
-    if (!r.ok) return r;
-    if (r.stream && !(r.size <= this.workerChars)) {
-      const stream = r.stream;
-      const parsed = import('./parser').then((p) => p.parseSceneStream(stream, r.blob, baseName(url)));
-      parsed.catch(() => {}); // reported by loadUrl
-      return { ok: true, blob: r.blob, parsed };
-    }
-    void r.stream?.cancel().catch(() => {});
-    return { ok: true, blob: r.blob, parsed: null };
+  /** The start scene's parse as the worker fetched it (early.ts), begun now; see loadEarly. */
+  prepareEarly(early: EarlyReply): Promise<EarlyOutcome> {
+    const parsed = import('./parser').then((p) => p.parseEarly(early));
+    parsed.catch(() => {}); // reported by loadEarly
+    return parsed;
   }
 
-  /** Fetches (or takes a prepareUrl's `prepared`) and installs a scene URL; returns the error lines, or null on success. */
-  async loadUrl(url: string, prepared?: Promise<PreparedUrl>): Promise<string[] | null> {
-    const p = await (prepared ?? this.prepareUrl(url));
-    if (!p.ok) return [p.message];
-    const generation = p.parsed ? ++this.generation : 0;
-    let r: ParseOutcome | Blob;
+  /**
+   * Installs the start scene from prepareEarly's `prepared`; returns the
+   * error lines (the download's failure, or the file's problems), or null on
+   * success. When no worker answered, loads the URL as loadUrl does.
+   */
+  async loadEarly(url: string, prepared: Promise<EarlyOutcome>): Promise<string[] | null> {
+    const generation = ++this.generation;
+    let r: EarlyOutcome;
     try {
-      r = await (p.parsed ?? p.blob);
-    } catch (err) {
-      return [loadFailure(url, err).message]; // the download failed
+      r = await prepared;
+    } catch {
+      r = null; // the parser's chunk did not load
     }
-    if (r instanceof Blob) return this.loadTextAsync(r, url);
+    if (r === null) return this.loadUrl(url);
     if (generation !== this.generation) return null;
+    if ('message' in r) return [r.message];
     return this.finish(r, r.ok ? r.base : '', url, {});
+  }
+
+  /** Fetches and installs a scene URL (its body read by loadTextAsync: a big one on the worker); returns the error lines, or null on success. */
+  async loadUrl(url: string): Promise<string[] | null> {
+    const r = await fetchBlob(url);
+    return r.ok ? this.loadTextAsync(r.blob, url) : [r.message];
   }
 
   /** Validates and installs scene text on the main thread, at once; returns the error lines, or null on success. */

@@ -2,9 +2,10 @@
 // module worker (parse.worker.ts) that validates it with the same parseScene
 // and sends the scene back packed in typed arrays (scene/wire.ts); the
 // timelines are then rebuilt here in slices that yield to the event loop.
-// A URL's body can come here while it downloads (parseSceneStream): the
-// worker reads objects as they arrive. Small texts, the autosave restore
-// and glTF / XML interchange never come here: they stay on the synchronous main-thread path (open.ts loadText).
+// The `?scene=` start scene is fetched by the worker itself, from the page's
+// first moment (early.ts, urlwork.ts), and read here by parseEarly. Small
+// texts, a legacy autosave and glTF / XML interchange never come here: they
+// stay on the synchronous main-thread path (open.ts loadText).
 // Invariants: the result is the same Scene (or the same errors) parseScene
 // gives for the text; when no worker can run (no Worker, a worker that fails
 // to start or crashes) the text is parsed here by parseScene, so the outcome
@@ -13,13 +14,35 @@
 // Cost: O(text) on the worker plus O(keys) here, in tasks of about TASK_MS.
 import { parseScene, type Scene, type SceneError } from '../../scene';
 import { fromWire, type SceneWire } from '../../scene/wire';
+import type { FetchFailure } from './loader';
 
 /** A message to the worker. */
 export interface ParseRequest {
   readonly id: number;
-  /** The scene text, or a Blob of it (a chosen File, a fetched body) that the worker reads, or a body still downloading. */
-  readonly text: string | Blob | ReadableStream<Uint8Array>;
+  /** The scene text, or a Blob of it (a chosen File, a fetched body) that the worker reads. */
+  readonly text: string | Blob;
   readonly name: string;
+}
+
+/** A message to the worker: fetch a URL and parse its body (early.ts, urlwork.ts). */
+export interface UrlRequest {
+  readonly id: number;
+  /** The absolute URL to fetch (resolved against the page). */
+  readonly url: string;
+  /** The URL as the page was given it, for messages. */
+  readonly label: string;
+  /** The file name for parse errors. */
+  readonly name: string;
+}
+
+/** The worker's answer to a UrlRequest: a parse reply, or the one-line message of a load that failed (loader.ts). */
+export type UrlReply = ParseReply | { readonly id: number; readonly ok: false; readonly load: string };
+
+/** A URL request posted to a worker of its own (early.ts EarlyOpen): the worker, when it was asked (page clock, ms), and its reply (null: no answer). */
+export interface EarlyReply {
+  readonly worker: Worker | null;
+  readonly at: number;
+  readonly reply: Promise<UrlReply | null>;
 }
 
 /** Where the worker's time went, ms on its own clock (for the open's performance measures). */
@@ -71,22 +94,22 @@ export async function parseSceneText(text: string | Blob, name: string): Promise
 }
 
 /**
- * parseSceneText for a body still downloading: `stream` goes to the worker,
- * which reads the objects as they arrive; `blob` is the same body, collected
- * on the page (a tee of the download): the autosave's base, and the text
- * parsed here when no worker can answer (or streams cannot be transferred).
+ * The outcome of the start scene the worker fetched and parsed itself
+ * (early.ts): the scene rebuilt in slices, its errors, the download's
+ * failure message, or null when no worker answered (then the page loads
+ * the URL itself). The early worker then serves every later parse.
  */
-export async function parseSceneStream(stream: ReadableStream<Uint8Array>, blob: Promise<Blob>, name: string): Promise<ParseOutcome> {
-  const asked = performance.now();
-  const reply = await ask(stream, name, [stream]);
+export async function parseEarly(early: EarlyReply): Promise<ParseOutcome | FetchFailure | null> {
+  const reply = await early.reply;
   const answered = performance.now();
-  if (reply?.ok && reply.timing) measure('scene-open: worker round trip (post, read while downloading, parse, transfer)', asked, answered, reply.timing);
-  const own = await blob;
   if (!reply) {
-    void stream.cancel().catch(() => {}); // not transferred: let the tee stop keeping its half
-    return parseSceneText(own, name);
+    early.worker?.terminate();
+    return null;
   }
-  const out = await readReply(reply, yieldToPage, own);
+  adopt(early.worker!);
+  if (reply.ok && reply.timing) measure('scene-open: worker fetch from the first moment (read while downloading, parse, transfer)', early.at, answered, reply.timing);
+  if (!reply.ok && 'load' in reply) return { ok: false, message: reply.load };
+  const out = await readReply(reply as ParseReply, yieldToPage, '');
   measure('scene-open: rebuild on the page (fromWire, in slices)', answered, performance.now());
   return out;
 }
@@ -152,10 +175,20 @@ function getWorker(): Worker | null {
   if (worker) return worker;
   if (typeof Worker === 'undefined') return null;
   try {
-    worker = new Worker(new URL('./parse.worker.ts', import.meta.url), { type: 'module', name: 'scene-parser' });
+    adopt(new Worker(new URL('./parse.worker.ts', import.meta.url), { type: 'module', name: 'scene-parser' }));
   } catch {
     return null;
   }
+  return worker;
+}
+
+/** Makes `w` the worker every request goes to (a second one is stopped). */
+function adopt(w: Worker): void {
+  if (worker) {
+    if (worker !== w) w.terminate();
+    return;
+  }
+  worker = w;
   worker.onmessage = (e: MessageEvent<ParseReply>) => {
     const done = waiting.get(e.data.id);
     waiting.delete(e.data.id);
@@ -165,7 +198,6 @@ function getWorker(): Worker | null {
     e.preventDefault();
     drop();
   };
-  return worker;
 }
 
 /** Forgets a broken worker; its pending requests are parsed on the main thread instead. */
