@@ -10,9 +10,9 @@
 // (naming the URL as the page was given it); otherwise the reply is the one
 // parsework.ts gives for the body's text (the fast path, else parseReply on
 // the whole text), with its typed arrays in `transfer`.
-// Cost: the download plus O(body) on the worker's thread; the body is held
-// twice in the worker (bytes for the Blob, text for a fallback parse) until
-// the reply is posted.
+// Cost: the download plus O(body) on the worker's thread; the body's bytes
+// are held once (the Blob); a file the fast path gives up on is decoded
+// again from the Blob and parsed by parseReply.
 import { ScenePacker } from '../../scene/packscene';
 import { parseReply } from '../../scene/reply';
 import { fetchAs, loadFailure } from './loader';
@@ -25,35 +25,35 @@ export async function answerUrl(req: UrlRequest): Promise<{ reply: UrlReply; tra
   const got = await fetchAs(url, label);
   if (!got.ok) return { reply: { id, ok: false, load: got.message }, transfer: [] };
   const packer = new ScenePacker();
-  let body: { bytes: Uint8Array[]; pieces: string[] };
+  let base: Blob;
   try {
-    body = await readBody(got.response, packer);
+    base = new Blob((await readBody(got.response, packer)) as BlobPart[], { type: 'application/json' });
   } catch (err) {
     return { reply: { id, ok: false, load: loadFailure(label, err).message }, transfer: [] };
   }
   const t1 = performance.now();
   const fast = packer.finish(name);
-  const r = fast ? { reply: { ok: true as const, wire: fast.wire }, transfer: fast.transfer } : parseReply(body.pieces.join(''), name, false);
+  let r: ReturnType<typeof parseReply>;
+  try {
+    r = fast ? { reply: { ok: true, wire: fast.wire }, transfer: fast.transfer } : parseReply(await base.text(), name, false);
+  } catch (err) {
+    return { reply: { id, ok: false, errors: [{ path: '(root)', message: `could not be read (${err instanceof Error ? err.message : String(err)})` }] }, transfer: [] };
+  }
   const timing = { readMs: t1 - t0, parseMs: performance.now() - t1 };
   if (!r.reply.ok) return { reply: { id, ...r.reply }, transfer: [] };
-  const base = new Blob(body.bytes as BlobPart[], { type: 'application/json' });
   return { reply: { id, ...r.reply, base, timing }, transfer: r.transfer };
 }
 
-/** Reads the body chunk by chunk: decoded as Blob.text() would (a byte-order mark dropped, bad bytes as U+FFFD) and fed to the packer; the raw chunks and the decoded pieces. */
-async function readBody(response: Response, packer: ScenePacker): Promise<{ bytes: Uint8Array[]; pieces: string[] }> {
+/** Reads the body chunk by chunk, each decoded as Blob.text() would (a byte-order mark dropped, bad bytes as U+FFFD) and fed to the packer; the raw chunks. */
+async function readBody(response: Response, packer: ScenePacker): Promise<Uint8Array[]> {
   const bytes: Uint8Array[] = [];
-  const pieces: string[] = [];
   const decoder = new TextDecoder();
   const reader = response.body?.getReader();
   for (;;) {
     const { done, value } = reader ? await reader.read() : { done: true, value: undefined };
     if (value) bytes.push(value);
     const s = done ? decoder.decode() : decoder.decode(value, { stream: true });
-    if (s.length > 0) {
-      pieces.push(s);
-      packer.push(s);
-    }
-    if (done) return { bytes, pieces };
+    if (s.length > 0) packer.push(s);
+    if (done) return bytes;
   }
 }

@@ -138,7 +138,7 @@ function serve(text: string, size: number, failAfter?: number): () => void {
   };
 }
 
-describe('URL loads parsed while downloading', () => {
+describe('URL loads (the body fetched as a Blob, read on the worker)', () => {
   it('install the scene a main-thread load gives, with the body as the autosave Blob', async () => {
     const text = JSON.stringify({ ...base(), name: 'Streamed' });
     const a = files(false), b = files(true);
