@@ -146,7 +146,8 @@ describe('loadEarly (the start scene from the worker)', () => {
     const text = JSON.stringify({ ...base(), name: 'Fallback' });
     serve(text, 50);
     const worker = new StandIn();
-    const b = files();
+    const store = new SessionStore();
+    const b = { store, files: new SceneFiles(store, quiet, Number.POSITIVE_INFINITY) }; // parsed here (the stand-in adopted above never answers)
     const none = { worker, at: 0, reply: Promise.resolve(null) } as unknown as EarlyReply;
     expect(await b.files.loadEarly('scenes/fb.json', b.files.prepareEarly(none))).toBeNull();
     expect(worker.terminated).toBe(true);
