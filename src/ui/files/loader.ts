@@ -1,6 +1,7 @@
 // Fetching scene text for the studio: `?scene=URL`, the example menu's list
 // and its entries. URLs are resolved against the page, so the build works
-// under any base path.
+// under any base path (the parse worker, which fetches `?scene=` itself,
+// gets it resolved by the page and names it as given: fetchAs).
 // Invariants: failures come back as a message (never thrown), naming the URL
 // and the HTTP status, or saying that an HTML page came back (a static
 // server's fallback for a missing file); the example list falls back to the known files when
