@@ -58,6 +58,45 @@ describe('DrawList', () => {
     expect(draw.paneAt(500, 801)).toBe(1);
   });
 
+  it('marks exactly the selected object\'s item in every pane, through selection moves, groups, layouts and new scenes', () => {
+    const r = parseScene(JSON.stringify({
+      format: 'inbetween-scene', version: 1, name: 'S',
+      timeline: { fps: 24, start: 0, end: 10, interpolation: 'polar-slerp' },
+      objects: [
+        { name: 'A', parent: null, mesh: 'Cube', matrix: T(0) },
+        { name: 'G', parent: null, mesh: null, matrix: T(1) },
+        { name: 'B', parent: 'G', mesh: 'Sphere', matrix: T(2) },
+        { name: 'C', parent: null, mesh: 'Cube', matrix: T(3) },
+      ],
+    }), 's.json');
+    if (!r.ok) throw new Error('scene');
+    const engine = createEngine(r.scene);
+    engine.update();
+    const draw = new DrawList();
+    draw.setScene(r.scene, engine);
+    const marks = () => draw.frame.panes.map((p) => p.items.map((it) => it.selected));
+    expect(draw.objectOf).toEqual([0, 2, 3]);
+    draw.setSelected(2);
+    expect(marks()).toEqual([[false, true, false]]);
+    draw.setSelected(3);
+    expect(marks()).toEqual([[false, false, true]]);
+    draw.setSelected(1); // a group: no item to mark
+    expect(marks()).toEqual([[false, false, false]]);
+    draw.setSelected(0);
+    draw.layout([null, 'step']);
+    draw.setSelected(0); // as the studio does after a layout (new panes start unmarked)
+    expect(marks()).toEqual([[true, false, false], [true, false, false]]);
+    draw.setSelected(-1);
+    expect(marks()).toEqual([[false, false, false], [false, false, false]]);
+    draw.setSelected(3);
+    draw.setSelected(99); // out of range: nothing
+    expect(marks()).toEqual([[false, false, false], [false, false, false]]);
+    draw.setSelected(3);
+    const { scene: other, engine: e2 } = setup();
+    draw.setScene(other, e2); // a new scene starts with nothing marked
+    expect(marks()).toEqual([[false], [false]]);
+  });
+
   it('asks overlay providers to fill emptied lists on every build', () => {
     const { draw } = setup();
     const seen: number[] = [];

@@ -19,6 +19,8 @@ import type { InspectorCallbacks, InspectorInfo } from './types';
 
 type Group = 't' | 'r' | 's' | 'h' | 'm';
 const SHEAR = [[0, 1], [0, 2], [1, 2]] as const; // (row, col) of S's off-diagonal entries
+/** prime()'s sample: a rotation about a tilted axis times a non-uniform stretch, moved. */
+const SAMPLE = [0.6, 0.64, -0.48, 0, -0.8, 0.96, 0.72, 0, 0, -0.36, 1.6, 0, 1, 2, 3, 1];
 
 /** The inspector's fields for one object at a time. */
 export class InspectorFields {
@@ -85,6 +87,21 @@ export class InspectorFields {
     }
     const mode = info.mode ?? '';
     if (this.modeSelect.value !== mode) this.modeSelect.value = mode;
+  }
+
+  /**
+   * Runs show, setKeyState and setMatrix once on a sample (a turned, stretched
+   * matrix) and blanks the fields again: called at idle while they are
+   * vacant, so the first selection runs code that is already compiled and
+   * writes into fields that were laid out with numbers in them.
+   */
+  prime(): void {
+    this.show({ name: '', mesh: '', material: '', parent: '', mode: null, sceneMode: MODES[0] });
+    this.setKeyState(0, true, 1, false);
+    this.setMatrix(SAMPLE);
+    this.hasMatrix = false;
+    for (const input of this.inputs.values()) input.value = '';
+    setText(this.keyState, '');
   }
 
   /** Shows whether the current frame holds a key, how many there are, and whether the pose is unkeyed. */

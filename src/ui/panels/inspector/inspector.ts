@@ -8,7 +8,7 @@
 // vacant (invisible, unfocusable, no height) but keep their style and layout.
 // Cost: one dynamic import and the fields' DOM (~200 ms CPU on a slow
 // machine), at idle when preloaded; O(1) per call.
-import { el } from '../../widgets/dom';
+import { el, whenIdle } from '../../widgets/dom';
 import type { InspectorFields } from './fields';
 import type { InspectorCallbacks, InspectorInfo } from './types';
 
@@ -57,9 +57,7 @@ export class Inspector {
 
   /** Loads and builds the fields when the page is next idle, so a first selection does not wait for them. */
   preload(): void {
-    const idle = (globalThis as { requestIdleCallback?: (f: () => void) => void }).requestIdleCallback;
-    if (idle) idle(() => this.load());
-    else setTimeout(() => this.load(), 0);
+    whenIdle(() => this.load());
   }
 
   private load(): void {
@@ -69,6 +67,7 @@ export class Inspector {
       const f = new InspectorFields(this.callbacks);
       this.element.append(f.body);
       vacate(f.body, this.info === null);
+      if (!this.info) f.prime();
       if (this.info) f.show(this.info);
       if (this.keyState) f.setKeyState(...this.keyState);
       if (this.hasMatrix) f.setMatrix(this.matrix);

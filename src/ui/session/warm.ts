@@ -1,0 +1,35 @@
+// Runs the keying path once on a throwaway one-object session: a key set by
+// `keyPose` over a packed timeline, the repack and evaluation on the next
+// engine update, and the undo. app.ts calls it at idle after the first scene
+// is in. A big scene's keys are packed on the parse worker, so without this
+// the first key the user sets (`n`, the inspector's Key button) would run
+// that code on the page for the first time (compiling it) inside the interaction.
+// Invariants: touches nothing of the studio's session, history or autosave;
+// the throwaway session is dropped afterwards.
+// Cost: a few ms once, at idle (the code's first run); O(1).
+import { Timeline, type Mode } from '../../anim';
+import { createEngine, type Scene } from '../../scene';
+import { applyEdit, keyPose } from './edits';
+
+/** Key k of the sample: turned about y by 0.5 k rad, stretched along x, moved along x. */
+function sample(k: number): Float64Array {
+  const c = Math.cos(k / 2), s = Math.sin(k / 2), x = 1 + k / 4;
+  return Float64Array.of(c * x, 0, -s * x, 0, 0, 1, 0, 0, s, 0, c, 0, k, 0, 0, 1);
+}
+
+/** Sets, repacks, evaluates and undoes one key of a throwaway timeline in `mode` (the scene's). */
+export function warmKeying(mode: Mode): void {
+  const timeline = new Timeline([0, 10, 20].map((frame, k) => ({ frame, matrix: sample(k) })));
+  const scene: Scene = {
+    name: '', timeline: { fps: 24, start: 0, end: 20, interpolation: mode }, background: [0, 0, 0],
+    meshes: [], materials: [], cameras: [], lights: [],
+    objects: [{ name: 'warm', parent: null, mesh: null, material: null, matrix: sample(0), timeline, interpolation: null }],
+  };
+  const session = { scene, engine: createEngine(scene) };
+  session.engine.setFrame(5);
+  session.engine.update(); // the first pack
+  const edit = keyPose(session, 0); // a key at frame 5
+  session.engine.update(); // the repack after the edit, and its evaluation
+  applyEdit(session, edit, 'undo');
+  session.engine.update();
+}
