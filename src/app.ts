@@ -41,7 +41,6 @@ import { Framer } from './ui/viewport/framer';
 import { ManipulatorTool } from './ui/viewport/manipulator';
 import { buildMeshes } from './ui/viewport/meshes';
 import { ViewBar } from './ui/viewport/viewbar';
-import { whenIdle } from './ui/widgets/dom';
 import { ViewportInput } from './ui/viewport/viewport';
 import { Viz } from './ui/viz/viz';
 import { GraphDock } from './ui/panels/graph/dock';
@@ -175,7 +174,6 @@ export class Studio implements ActionHost {
     if (!this.store.session) errors.push(...(await this.files.loadUrl(DEFAULT_SCENE)) ?? []);
     if (errors.length > 0) this.errors.show(errors);
     requestAnimationFrame(this.tickFn);
-    whenIdle(() => void import('./ui/session/warm').then((m) => this.store.session && m.warmKeying(this.store.session.scene.timeline.interpolation)));
   }
 
   /** The dope sheet's selected keys (object index -> frames), or null: what the graph editor's presets apply to. */

@@ -1,7 +1,7 @@
 // Runs the keying path once on a throwaway one-object session: a key set by
 // `keyPose` over a packed timeline, the repack and evaluation on the next
-// engine update, and the undo (a few times over). app.ts calls it at idle after the first scene
-// is in. A big scene's keys are packed on the parse worker, so without this
+// engine update, and the undo (a few times over). The inspector's fields
+// call it at idle as they arrive (fields.ts prime). A big scene's keys are packed on the parse worker, so without this
 // the first key the user sets (`n`, the inspector's Key button) would run
 // that code on the page for the first time (compiling it) inside the interaction.
 // Invariants: touches nothing of the studio's session, history or autosave;

@@ -70,10 +70,3 @@ export function setAttr(e: Element, name: string, value: string | null): void {
   if (value === null) e.removeAttribute(name);
   else if (e.getAttribute(name) !== value) e.setAttribute(name, value);
 }
-
-/** Runs `f` when the page is next idle (requestIdleCallback; a 0 ms timeout where there is none). */
-export function whenIdle(f: () => void): void {
-  const idle = (globalThis as { requestIdleCallback?: (f: () => void) => void }).requestIdleCallback;
-  if (idle) idle(f);
-  else setTimeout(f, 0);
-}

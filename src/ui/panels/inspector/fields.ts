@@ -8,10 +8,11 @@
 // changes only that component (the rounded text of the others is never read
 // back); the field being typed in is never overwritten by updates; invalid
 // text marks the field aria-invalid and reports nothing; names are text only.
-// Cost: setMatrix decomposes once (one polar decomposition) and rewrites 30
+// Cost: prime() a few ms once, at idle; setMatrix decomposes once (one polar decomposition) and rewrites 30
 // input values, only when the matrix differs from the one shown.
 import { composeTransform, decomposeTransform, mat3FromQuat, quatFromMat3 } from '../../../math';
-import { MODES, type Mode } from '../../../anim/mode';
+import { DEFAULT_MODE, MODES, type Mode } from '../../../anim/mode';
+import { warmKeying } from '../../session/warm';
 import { button, el, setOptions, setText } from '../../widgets/dom';
 import { eulerFromMat3, mat3FromEuler } from './euler';
 import { formatNumber, parseNumber } from '../../widgets/format';
@@ -91,11 +92,14 @@ export class InspectorFields {
 
   /**
    * Runs show, setKeyState and setMatrix once on a sample (a turned, stretched
-   * matrix) and blanks the fields again: called at idle while they are
-   * vacant, so the first selection runs code that is already compiled and
-   * writes into fields that were laid out with numbers in them.
+   * matrix) and blanks the fields again, then the keying path of the Key
+   * button and `n` on a throwaway session (session/warm.ts): called once, at
+   * idle, as the fields arrive, so the first selection and the first key run
+   * code that is already compiled (a big scene's keys were packed on the
+   * parse worker, never on the page).
    */
   prime(): void {
+    warmKeying(DEFAULT_MODE);
     this.show({ name: '', mesh: '', material: '', parent: '', mode: null, sceneMode: MODES[0] });
     this.setKeyState(0, true, 1, false);
     this.setMatrix(SAMPLE);

@@ -2,13 +2,16 @@
 // first load; the fields (fields.ts: translation, rotation, stretch, matrix,
 // mode, key buttons) load at idle after start (preload, from app.ts) or on
 // the first selection, whichever comes first, and then take every call.
+// Once built, the fields are primed (fields.ts prime: their code and the
+// keying path run once on samples), so the first selection and the first key
+// do not pay for code running for the first time.
 // Invariants: until the fields arrive, the latest show / setKeyState /
 // setMatrix are remembered and replayed once, so nothing a caller said is
 // lost; after that the shell only forwards. With no selection the fields are
 // vacant (invisible, unfocusable, no height) but keep their style and layout.
 // Cost: one dynamic import and the fields' DOM (~200 ms CPU on a slow
 // machine), at idle when preloaded; O(1) per call.
-import { el, whenIdle } from '../../widgets/dom';
+import { el } from '../../widgets/dom';
 import type { InspectorFields } from './fields';
 import type { InspectorCallbacks, InspectorInfo } from './types';
 
@@ -22,8 +25,7 @@ export class Inspector {
   private loading = false;
   private info: InspectorInfo | null = null;
   private keyState: [number, boolean, number, boolean] | null = null;
-  private readonly matrix = new Float64Array(16);
-  private hasMatrix = false;
+  private matrix: number[] | null = null;
 
   constructor(private readonly callbacks: InspectorCallbacks) {
     this.empty = el('p', { class: 'muted', text: 'Select an object: click it in the outliner, right-click or Ctrl+click it in the viewport.' });
@@ -50,14 +52,15 @@ export class Inspector {
 
   /** Shows a local matrix (skips the work when it is the one already shown). */
   setMatrix(m: ArrayLike<number>): void {
-    if (this.fields) return this.fields.setMatrix(m);
-    for (let i = 0; i < 16; i++) this.matrix[i] = m[i];
-    this.hasMatrix = true;
+    if (this.fields) this.fields.setMatrix(m);
+    else this.matrix = Array.from(m);
   }
 
   /** Loads and builds the fields when the page is next idle, so a first selection does not wait for them. */
   preload(): void {
-    whenIdle(() => this.load());
+    const idle = (globalThis as { requestIdleCallback?: (f: () => void) => void }).requestIdleCallback;
+    if (idle) idle(() => this.load());
+    else setTimeout(() => this.load(), 0);
   }
 
   private load(): void {
@@ -66,12 +69,11 @@ export class Inspector {
     void import('./fields').then(({ InspectorFields }) => {
       const f = new InspectorFields(this.callbacks);
       this.element.append(f.body);
-      vacate(f.body, this.info === null);
-      if (!this.info) f.prime();
-      if (this.info) f.show(this.info);
-      if (this.keyState) f.setKeyState(...this.keyState);
-      if (this.hasMatrix) f.setMatrix(this.matrix);
+      f.prime();
       this.fields = f;
+      this.show(this.info); // vacant, or the selection's facts
+      if (this.keyState) f.setKeyState(...this.keyState);
+      if (this.matrix) f.setMatrix(this.matrix);
     });
   }
 }
