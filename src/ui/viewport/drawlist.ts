@@ -8,7 +8,7 @@
 // with a mode override), so a frame change rewrites no item; item k of every
 // pane is object objectOf[k]; building a frame allocates nothing in steady
 // state (overlay arrays are cleared and refilled, pane objects reused).
-// Cost: O(1) per pane plus, for a mode-override pane, one evaluateAll (O(n))
+// Cost: O(1) per pane (a selection change: O(panes) writes) plus, for a mode-override pane, one evaluateAll (O(n))
 // when the frame or the scene changed.
 import type { Engine, Mode } from '../../anim';
 import type { Scene } from '../../scene';
@@ -57,6 +57,8 @@ export class DrawList {
   readonly frame: { panes: StudioPane[] } = { panes: [] };
   /** Object index of draw item k. */
   objectOf: number[] = [];
+  /** The draw item setSelected last marked, or -1. */
+  private marked = -1;
   private scene: Scene | null = null;
   private engine: Engine | null = null;
   private lights: Light[] = [];
@@ -72,6 +74,7 @@ export class DrawList {
     this.engine = engine;
     this.lights = scene.lights.map((l) => ({ position: l.position, color: l.color, intensity: l.intensity }));
     this.objectOf = [];
+    this.marked = -1;
     scene.objects.forEach((o, i) => {
       if (o.mesh !== null) this.objectOf.push(i);
     });
@@ -98,11 +101,18 @@ export class DrawList {
     return this.modes;
   }
 
-  /** Marks which object is selected (-1: none). */
+  /**
+   * Marks which object is selected (-1: none): unmarks the item marked last
+   * and marks this object's (one indexOf, no write per item). After layout()
+   * call it again: new panes start unmarked.
+   */
   setSelected(index: number): void {
+    const item = this.objectOf.indexOf(index); // -1 for none or a group
     for (const pane of this.frame.panes) {
-      for (let k = 0; k < pane.items.length; k++) pane.items[k].selected = this.objectOf[k] === index;
+      if (this.marked >= 0) pane.items[this.marked].selected = false;
+      if (item >= 0) pane.items[item].selected = true;
     }
+    this.marked = item;
   }
 
   /**

@@ -22,7 +22,7 @@ export class Inspector {
   readonly element: HTMLElement;
   private readonly empty: HTMLElement;
   private fields: InspectorFields | null = null;
-  private loading = false;
+  private loading: Promise<void> | null = null;
   private info: InspectorInfo | null = null;
   private keyState: [number, boolean, number, boolean] | null = null;
   private matrix: number[] | null = null;
@@ -37,11 +37,11 @@ export class Inspector {
   /** Shows an object's facts, or the empty state for null. */
   show(info: InspectorInfo | null): void {
     this.info = info;
-    this.empty.hidden = info !== null;
-    if (this.fields) {
-      vacate(this.fields.body, info === null);
-      if (info) this.fields.show(info);
-    } else if (info) this.load();
+    this.empty.hidden = !!info;
+    // No selection: the fields are vacant (studio.css: invisible, no height, still styled and laid out, kept
+    // from focus and the pointer by visibility: hidden), so the first selection only reveals them.
+    this.fields?.body.classList.toggle('vacant', !info);
+    if (info) this.fields ? this.fields.show(info) : this.load();
   }
 
   /** Shows whether the current frame holds a key, how many there are, and whether the pose is unkeyed. */
@@ -58,15 +58,11 @@ export class Inspector {
 
   /** Loads and builds the fields when the page is next idle, so a first selection does not wait for them. */
   preload(): void {
-    const idle = (globalThis as { requestIdleCallback?: (f: () => void) => void }).requestIdleCallback;
-    if (idle) idle(() => this.load());
-    else setTimeout(() => this.load(), 0);
+    ((globalThis as { requestIdleCallback?: (f: () => void) => void }).requestIdleCallback ?? setTimeout)(() => this.load());
   }
 
   private load(): void {
-    if (this.loading) return;
-    this.loading = true;
-    void import('./fields').then(({ InspectorFields }) => {
+    this.loading ??= import('./fields').then(({ InspectorFields }) => {
       const f = new InspectorFields(this.callbacks);
       this.element.append(f.body);
       f.prime();
@@ -76,13 +72,4 @@ export class Inspector {
       if (this.matrix) f.setMatrix(this.matrix);
     });
   }
-}
-
-/**
- * Hides the fields without dropping their layout (`.vacant`: invisible, no
- * height, still styled and laid out), so the first selection after the idle
- * preload only reveals them instead of styling and laying out ~150 elements.
- */
-function vacate(body: HTMLElement, vacant: boolean): void {
-  body.classList.toggle('vacant', vacant); // visibility: hidden also keeps the fields from focus and the pointer
 }
