@@ -8,10 +8,11 @@
 // changes only that component (the rounded text of the others is never read
 // back); the field being typed in is never overwritten by updates; invalid
 // text marks the field aria-invalid and reports nothing; names are text only.
-// Cost: setMatrix decomposes once (one polar decomposition) and rewrites 30
+// Cost: prime() a few ms once, at idle; setMatrix decomposes once (one polar decomposition) and rewrites 30
 // input values, only when the matrix differs from the one shown.
 import { composeTransform, decomposeTransform, mat3FromQuat, quatFromMat3 } from '../../../math';
-import { MODES, type Mode } from '../../../anim/mode';
+import { DEFAULT_MODE, MODES, type Mode } from '../../../anim/mode';
+import { warmKeying } from '../../session/warm';
 import { button, el, setOptions, setText } from '../../widgets/dom';
 import { eulerFromMat3, mat3FromEuler } from './euler';
 import { formatNumber, parseNumber } from '../../widgets/format';
@@ -19,6 +20,8 @@ import type { InspectorCallbacks, InspectorInfo } from './types';
 
 type Group = 't' | 'r' | 's' | 'h' | 'm';
 const SHEAR = [[0, 1], [0, 2], [1, 2]] as const; // (row, col) of S's off-diagonal entries
+/** prime()'s sample: a rotation about a tilted axis times a non-uniform stretch, moved. */
+const SAMPLE = [0.6, 0.64, -0.48, 0, -0.8, 0.96, 0.72, 0, 0, -0.36, 1.6, 0, 1, 2, 3, 1];
 
 /** The inspector's fields for one object at a time. */
 export class InspectorFields {
@@ -85,6 +88,24 @@ export class InspectorFields {
     }
     const mode = info.mode ?? '';
     if (this.modeSelect.value !== mode) this.modeSelect.value = mode;
+  }
+
+  /**
+   * Runs show, setKeyState and setMatrix once on a sample (a turned, stretched
+   * matrix) and blanks the fields again, then the keying path of the Key
+   * button and `n` on a throwaway session (session/warm.ts): called once, at
+   * idle, as the fields arrive, so the first selection and the first key run
+   * code that is already compiled (a big scene's keys were packed on the
+   * parse worker, never on the page).
+   */
+  prime(): void {
+    warmKeying(DEFAULT_MODE);
+    this.show({ name: '', mesh: '', material: '', parent: '', mode: null, sceneMode: MODES[0] });
+    this.setKeyState(0, true, 1, false);
+    this.setMatrix(SAMPLE);
+    this.hasMatrix = false;
+    for (const input of this.inputs.values()) input.value = '';
+    setText(this.keyState, '');
   }
 
   /** Shows whether the current frame holds a key, how many there are, and whether the pose is unkeyed. */

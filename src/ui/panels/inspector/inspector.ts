@@ -2,6 +2,9 @@
 // first load; the fields (fields.ts: translation, rotation, stretch, matrix,
 // mode, key buttons) load at idle after start (preload, from app.ts) or on
 // the first selection, whichever comes first, and then take every call.
+// Once built, the fields are primed (fields.ts prime: their code and the
+// keying path run once on samples), so the first selection and the first key
+// do not pay for code running for the first time.
 // Invariants: until the fields arrive, the latest show / setKeyState /
 // setMatrix are remembered and replayed once, so nothing a caller said is
 // lost; after that the shell only forwards. With no selection the fields are
@@ -19,11 +22,10 @@ export class Inspector {
   readonly element: HTMLElement;
   private readonly empty: HTMLElement;
   private fields: InspectorFields | null = null;
-  private loading = false;
+  private loading: Promise<void> | null = null;
   private info: InspectorInfo | null = null;
   private keyState: [number, boolean, number, boolean] | null = null;
-  private readonly matrix = new Float64Array(16);
-  private hasMatrix = false;
+  private matrix: number[] | null = null;
 
   constructor(private readonly callbacks: InspectorCallbacks) {
     this.empty = el('p', { class: 'muted', text: 'Select an object: click it in the outliner, right-click or Ctrl+click it in the viewport.' });
@@ -35,11 +37,11 @@ export class Inspector {
   /** Shows an object's facts, or the empty state for null. */
   show(info: InspectorInfo | null): void {
     this.info = info;
-    this.empty.hidden = info !== null;
-    if (this.fields) {
-      vacate(this.fields.body, info === null);
-      if (info) this.fields.show(info);
-    } else if (info) this.load();
+    this.empty.hidden = !!info;
+    // No selection: the fields are vacant (studio.css: invisible, no height, still styled and laid out, kept
+    // from focus and the pointer by visibility: hidden), so the first selection only reveals them.
+    this.fields?.body.classList.toggle('vacant', !info);
+    if (info) this.fields ? this.fields.show(info) : this.load();
   }
 
   /** Shows whether the current frame holds a key, how many there are, and whether the pose is unkeyed. */
@@ -50,38 +52,24 @@ export class Inspector {
 
   /** Shows a local matrix (skips the work when it is the one already shown). */
   setMatrix(m: ArrayLike<number>): void {
-    if (this.fields) return this.fields.setMatrix(m);
-    for (let i = 0; i < 16; i++) this.matrix[i] = m[i];
-    this.hasMatrix = true;
+    if (this.fields) this.fields.setMatrix(m);
+    else this.matrix = Array.from(m);
   }
 
   /** Loads and builds the fields when the page is next idle, so a first selection does not wait for them. */
   preload(): void {
-    const idle = (globalThis as { requestIdleCallback?: (f: () => void) => void }).requestIdleCallback;
-    if (idle) idle(() => this.load());
-    else setTimeout(() => this.load(), 0);
+    ((globalThis as { requestIdleCallback?: (f: () => void) => void }).requestIdleCallback ?? setTimeout)(() => this.load());
   }
 
   private load(): void {
-    if (this.loading) return;
-    this.loading = true;
-    void import('./fields').then(({ InspectorFields }) => {
+    this.loading ??= import('./fields').then(({ InspectorFields }) => {
       const f = new InspectorFields(this.callbacks);
       this.element.append(f.body);
-      vacate(f.body, this.info === null);
-      if (this.info) f.show(this.info);
-      if (this.keyState) f.setKeyState(...this.keyState);
-      if (this.hasMatrix) f.setMatrix(this.matrix);
+      f.prime();
       this.fields = f;
+      this.show(this.info); // vacant, or the selection's facts
+      if (this.keyState) f.setKeyState(...this.keyState);
+      if (this.matrix) f.setMatrix(this.matrix);
     });
   }
-}
-
-/**
- * Hides the fields without dropping their layout (`.vacant`: invisible, no
- * height, still styled and laid out), so the first selection after the idle
- * preload only reveals them instead of styling and laying out ~150 elements.
- */
-function vacate(body: HTMLElement, vacant: boolean): void {
-  body.classList.toggle('vacant', vacant); // visibility: hidden also keeps the fields from focus and the pointer
 }
