@@ -94,16 +94,22 @@ export class Timeline {
    * A timeline over keys that were already checked and packed (by another
    * Timeline of the same keys, e.g. on a worker): `frames` increasing
    * integers, one affine `matrices[k]` and ease per key, `data` the packKeys
-   * output for them (packedData() of the original). Adopts the arrays as
-   * they are (no copy, no decomposition); evaluation is bit-identical to a
-   * timeline built from the keys.
+   * output for them (packedData() of the original), `flips` its
+   * packedFlips(). Adopts the arrays as they are (no copy, no
+   * decomposition); evaluation is bit-identical to a timeline built from the
+   * keys, and so is every later edit's packing, which (with the flips)
+   * re-decomposes only the keys whose matrices it changed.
    */
-  static adopt(frames: number[], matrices: Float64Array[], eases: Ease[], data: Float64Array): Timeline {
+  static adopt(frames: number[], matrices: Float64Array[], eases: Ease[], data: Float64Array, flips?: Uint8Array): Timeline {
     const t = new Timeline([{ frame: frames[0], matrix: matrices[0] }]); // same shape as every timeline; packs nothing
     t.keyFrames = frames;
     t.matrices = matrices;
     t.eases = eases;
     t.data = data;
+    if (flips && flips.length === frames.length) {
+      t.memo.flips = flips;
+      t.memo.frames = new Float64Array(frames);
+    }
     t.anyEase = t.eased;
     if (t.anyEase) t.easeCurves = packEases(t.easeCurves, eases);
     t.curveKey = -1;
@@ -115,6 +121,12 @@ export class Timeline {
   packedData(): Float64Array {
     if (this.stale) this.prepare();
     return this.data;
+  }
+
+  /** Per key of packedData(): 1 where packing negated its quaternion to align it (what adopt takes back); do not write. */
+  packedFlips(): Uint8Array {
+    if (this.stale || this.memo.flips.length !== this.keyFrames.length) this.prepare(); // adopted without flips: pack once to know them
+    return this.memo.flips;
   }
 
   /** Number of keys (at least 1). */

@@ -23,7 +23,7 @@
 // Cost: one pass over the text, JSON.parse per object, one polar
 // decomposition per key; allocations per object, none per key.
 import { copyMatrix } from '../anim/graph';
-import { STRIDE, packKeys } from '../anim/keys';
+import { STRIDE, packKeys, packMemo } from '../anim/keys';
 import { type Ease, toEase } from '../anim/ease';
 import { Checker } from './check';
 import type { Json, JsonObject } from './json';
@@ -178,6 +178,10 @@ class Tally {
   }
 }
 
+/** An empty memo's arrays: packKeys remembers nothing from them. */
+const NO_FLIPS = new Uint8Array(0);
+const NO_FRAMES = new Float64Array(0);
+
 /** Keys per block of KeyArrays (an object with more keys gets a block of its own). */
 const BLOCK = 8192;
 
@@ -197,13 +201,16 @@ class KeyArrays {
   /** The current block: key j of the file is at j - base in it. */
   matrices = new Float64Array(0);
   data = new Float64Array(0);
+  flips = new Uint8Array(0);
   base = 0;
   eases: Ease[] = [];
   eased = false;
   /** The first key of each object. */
   private readonly starts: number[] = [];
-  private readonly blocks: { first: number; matrices: Float64Array; data: Float64Array }[] = [];
+  private readonly blocks: { first: number; matrices: Float64Array; data: Float64Array; flips: Uint8Array }[] = [];
   private readonly scratch = new Scratch();
+  /** Where packKeys reports each object's flips (emptied before each object, so it recalls nothing). */
+  private readonly memo = packMemo();
 
   /** Makes room for an object of n keys at index count (in the current block or a new one). */
   grow(n: number): void {
@@ -218,7 +225,8 @@ class KeyArrays {
       this.base = this.count;
       this.matrices = new Float64Array(16 * size);
       this.data = new Float64Array(STRIDE * size);
-      this.blocks.push({ first: this.base, matrices: this.matrices, data: this.data });
+      this.flips = new Uint8Array(size);
+      this.blocks.push({ first: this.base, matrices: this.matrices, data: this.data, flips: this.flips });
     }
     this.starts.push(this.count);
     for (let k = 0; k < n; k++) this.eases.push(NO_EASE);
@@ -230,8 +238,12 @@ class KeyArrays {
     const count = this.count - first, a = first - this.base;
     const frames = this.scratch.frames(this.frames, first, count);
     const view = this.data.subarray(STRIDE * a, STRIDE * (a + count));
-    const data = packKeys(view, frames, this.scratch.matrices(this.matrices, a, count));
+    const memo = this.memo;
+    memo.flips = NO_FLIPS;
+    memo.frames = NO_FRAMES;
+    const data = packKeys(view, frames, this.scratch.matrices(this.matrices, a, count), memo);
     if (data !== view) view.set(data);
+    this.flips.set(memo.flips, a);
   }
 
   /** The wire's key arrays; the objects without keyframes (file key indices) get their key at `start`. */
@@ -245,7 +257,7 @@ class KeyArrays {
     const keyBlocks: KeyBlock[] = this.blocks.map((b, i) => {
       const count = (i + 1 < this.blocks.length ? this.blocks[i + 1].first : n) - b.first;
       if (i + 1 < this.blocks.length) return { ...b, count };
-      return { first: b.first, count, matrices: b.matrices.slice(0, 16 * count), data: b.data.slice(0, STRIDE * count) }; // the last block trimmed: a small file sends no spare room
+      return { first: b.first, count, matrices: b.matrices.slice(0, 16 * count), data: b.data.slice(0, STRIDE * count), flips: b.flips.slice(0, count) }; // the last block trimmed: a small file sends no spare room
     });
     return { keyStart, keyFrames, keyEases: this.eased ? this.eases : null, keyBlocks };
   }

@@ -29,6 +29,12 @@ export interface KeyBlock {
   readonly matrices: Float64Array;
   /** Every key's packed data (anim/keys.ts layout, STRIDE numbers per key), computed by the sender. */
   readonly data: Float64Array;
+  /**
+   * Per key, 1 where the packing negated its quaternion to align it with the
+   * previous key's (Timeline.packedFlips): with it an adopted timeline's
+   * first edit re-decomposes only the keys it changed.
+   */
+  readonly flips: Uint8Array;
 }
 
 /** A Scene with every timeline packed into typed arrays. */
@@ -46,7 +52,7 @@ export interface SceneWire {
 /** The buffers of a wire to hand to postMessage. */
 export function wireTransfer(wire: SceneWire): ArrayBuffer[] {
   const out = [wire.keyStart.buffer, wire.keyFrames.buffer];
-  for (const b of wire.keyBlocks) out.push(b.matrices.buffer, b.data.buffer);
+  for (const b of wire.keyBlocks) out.push(b.matrices.buffer, b.data.buffer, b.flips.buffer);
   return out as ArrayBuffer[];
 }
 
@@ -59,6 +65,7 @@ export function toWire(scene: Scene): { wire: SceneWire; transfer: ArrayBuffer[]
   const keyFrames = new Int32Array(total);
   const keyMatrices = new Float64Array(16 * total);
   const keyData = new Float64Array(STRIDE * total);
+  const keyFlips = new Uint8Array(total);
   const objects: WireObject[] = new Array(n);
   const eased = scene.objects.some((o) => o.timeline.eased);
   const keyEases: Ease[] | null = eased ? new Array<Ease>(total) : null;
@@ -67,6 +74,7 @@ export function toWire(scene: Scene): { wire: SceneWire; transfer: ArrayBuffer[]
     objects[i] = rest;
     let k = keyStart[i];
     keyData.set(timeline.packedData(), STRIDE * k);
+    keyFlips.set(timeline.packedFlips(), k);
     for (const key of timeline.keys()) {
       keyFrames[k] = key.frame;
       keyMatrices.set(key.matrix, 16 * k);
@@ -74,7 +82,7 @@ export function toWire(scene: Scene): { wire: SceneWire; transfer: ArrayBuffer[]
       k++;
     }
   }
-  const wire: SceneWire = { scene: { ...scene, objects }, keyStart, keyFrames, keyEases, keyBlocks: [{ first: 0, count: total, matrices: keyMatrices, data: keyData }] };
+  const wire: SceneWire = { scene: { ...scene, objects }, keyStart, keyFrames, keyEases, keyBlocks: [{ first: 0, count: total, matrices: keyMatrices, data: keyData, flips: keyFlips }] };
   return { wire, transfer: wireTransfer(wire) };
 }
 
@@ -95,7 +103,7 @@ export async function fromWire(wire: SceneWire, pause: () => Promise<void>, slic
     for (let i = first; i < last; i++) {
       const a = keyStart[i], b = keyStart[i + 1];
       while (a >= keyBlocks[block].first + keyBlocks[block].count) block++;
-      const { matrices: m, data, first: base } = keyBlocks[block];
+      const { matrices: m, data, flips, first: base } = keyBlocks[block];
       const frames: number[] = new Array(b - a);
       const matrices: Float64Array[] = new Array(b - a);
       const eases: Ease[] = new Array(b - a);
@@ -104,7 +112,7 @@ export async function fromWire(wire: SceneWire, pause: () => Promise<void>, slic
         matrices[k - a] = m.subarray(16 * (k - base), 16 * (k - base) + 16);
         eases[k - a] = keyEases ? keyEases[k] : 'linear';
       }
-      out[i] = { ...objects[i], timeline: Timeline.adopt(frames, matrices, eases, data.subarray(STRIDE * (a - base), STRIDE * (b - base))) };
+      out[i] = { ...objects[i], timeline: Timeline.adopt(frames, matrices, eases, data.subarray(STRIDE * (a - base), STRIDE * (b - base)), flips.subarray(a - base, b - base)) };
     }
   }
   return { ...wire.scene, objects: out };

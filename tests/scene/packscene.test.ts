@@ -79,14 +79,15 @@ function strings(v: unknown): string[] {
 
 const bytes = (a: ArrayBufferView) => new Uint8Array(a.buffer, a.byteOffset, a.byteLength);
 
-/** The bytes of every key's matrix or packed data, the wire's blocks joined (each block's keys only, in order, covering every key). */
-function joined(w: SceneWire, field: 'matrices' | 'data'): Uint8Array {
-  const per = field === 'matrices' ? 16 : STRIDE;
-  const out = new Uint8Array(8 * per * w.keyFrames.length);
+/** The bytes of every key's matrix, packed data or flips, the wire's blocks joined (each block's keys only, in order, covering every key). */
+function joined(w: SceneWire, field: 'matrices' | 'data' | 'flips'): Uint8Array {
+  const per = field === 'matrices' ? 16 : field === 'data' ? STRIDE : 1;
+  const size = field === 'flips' ? 1 : 8;
+  const out = new Uint8Array(size * per * w.keyFrames.length);
   let next = 0;
   for (const b of w.keyBlocks) {
     expect(b.first).toBe(next);
-    out.set(bytes(b[field].subarray(0, per * b.count)), 8 * per * next);
+    out.set(bytes(b[field].subarray(0, per * b.count)), size * per * next);
     next += b.count;
   }
   expect(next).toBe(w.keyFrames.length);
@@ -101,6 +102,7 @@ function expectSame(fast: SceneWire, slow: SceneWire): void {
   for (const k of ['keyStart', 'keyFrames'] as const) expect(bytes(fast[k])).toEqual(bytes(slow[k]));
   expect(joined(fast, 'matrices')).toEqual(joined(slow, 'matrices'));
   expect(joined(fast, 'data')).toEqual(joined(slow, 'data'));
+  expect(joined(fast, 'flips')).toEqual(joined(slow, 'flips'));
   expect(fast.keyEases).toEqual(slow.keyEases);
 }
 
@@ -149,7 +151,7 @@ describe('packScene (the parse worker fast path)', () => {
     const [one, two] = fast!.wire.keyBlocks;
     expect(fast!.wire.keyStart).toContain(two.first); // the second block starts at an object's first key
     expect(one.count).toBeLessThanOrEqual(8192);
-    expect(fast!.transfer.length).toBe(6);
+    expect(fast!.transfer.length).toBe(8);
     expectSame(fast!.wire, reference(t));
     const r = parseScene(t, 'big.json');
     if (!r.ok) throw new Error('invalid');

@@ -25,7 +25,7 @@ describe('scene wire', () => {
     const r = parseScene(text, 'wire.json');
     if (!r.ok) throw new Error(JSON.stringify(r.errors));
     const { wire, transfer } = toWire(r.scene);
-    expect(transfer.length).toBe(4);
+    expect(transfer.length).toBe(5);
     expect(wire.keyFrames).toEqual(new Int32Array([0, 10, 30, 0]));
     let pauses = 0;
     const back = await fromWire(structuredClone(wire), async () => void pauses++, 1);
@@ -60,7 +60,7 @@ describe('scene wire', () => {
   it('parseReply answers like parseScene: the packed scene with its buffers, or the errors', () => {
     const good = parseReply(text, 'wire.json');
     expect(good.reply.ok).toBe(true);
-    expect(good.transfer.map((b) => b.byteLength)).toEqual([3 * 4, 4 * 4, 4 * 16 * 8, 4 * STRIDE * 8]);
+    expect(good.transfer.map((b) => b.byteLength)).toEqual([3 * 4, 4 * 4, 4 * 16 * 8, 4 * STRIDE * 8, 4]);
     const bad = parseReply(text.replace('"fovY":40', '"fovY":400'), 'wire.json');
     expect(bad).toEqual({ reply: { ok: false, errors: [{ path: 'cameras[0].fovY', message: 'expected degrees between 0 and 180 (exclusive), got the number 400' }] }, transfer: [] });
   });
