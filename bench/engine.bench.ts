@@ -90,14 +90,18 @@ function setEases(engine: Engine, eased: boolean): void {
   engine.update();
 }
 
-/** Chunks per round of the eased / linear comparison, and frames per chunk. */
-const EASE_CHUNKS = 10;
-const EASE_FRAMES = 200;
+/** Chunks per round of the eased / linear comparison, frames per chunk, and untimed frames after each switch. */
+const EASE_CHUNKS = 4;
+const EASE_FRAMES = 500;
+const EASE_WARM = 50;
 
 /**
- * Eased / linear on one engine in `mode`: per round, EASE_CHUNKS pairs of
- * chunks (eases off, then on; a GC before each chunk), CPU time summed per
- * side; the per-round ratios and each side's best ns per object.
+ * Eased / linear on one engine in `mode`: per round (a GC first),
+ * EASE_CHUNKS pairs of chunks, eases off, then on, each after EASE_WARM
+ * untimed frames; CPU time summed per side; the per-round ratios and each
+ * side's best ns per object. (A GC before each chunk had cost the next
+ * chunk ~20 ns per object on both sides alike, which hid part of easing's
+ * cost in the ratio.)
  */
 function easeRatios(engine: Engine, mode: Mode): { ratios: number[]; linear: number; eased: number } {
   engine.setMode(mode);
@@ -114,11 +118,12 @@ function easeRatios(engine: Engine, mode: Mode): { ratios: number[]; linear: num
   let eased = Infinity;
   for (let r = 0; r < ROUNDS; r++) {
     const time = [0, 0];
+    collect();
     for (let c = 0; c < EASE_CHUNKS; c++) {
       const k0 = (r * EASE_CHUNKS + c) * EASE_FRAMES;
       for (const side of [0, 1]) {
         setEases(engine, side === 1);
-        collect();
+        for (let k = k0 - EASE_WARM; k < k0; k++) play(k);
         const t0 = cpuNs();
         for (let k = k0; k < k0 + EASE_FRAMES; k++) play(k);
         time[side] += cpuNs() - t0;
@@ -362,7 +367,7 @@ export async function run(): Promise<BenchReport> {
     notes: [
       `three.js ratio (our polar-slerp speed / three.js speed): best rounds ${threeRatio}x; median of ${ROUNDS} paired rounds (the two loops alternating in ${PAIR_CHUNKS} chunks of ${PAIR_FRAMES} frames) ${threeRatioMedian}x (range ${threeRatioRange[0]}x to ${threeRatioRange[1]}x)`,
       `keys per timeline, 10 to 10,000: slowest / fastest ns/object = ${flatRatio}x (goal <= 1.3x)`,
-      `eased: keys cycle through ${EASES.map((e) => JSON.stringify(e)).join(', ')}; eased / linear is the median (range) of ${ROUNDS} rounds, each ${EASE_CHUNKS} pairs of ${EASE_FRAMES}-frame chunks with the eases off, then on, on the same timelines (a GC before each chunk); step ignores eases (its ratio is the control); the goal is eased / linear <= 1.2x`,
+      `eased: keys cycle through ${EASES.map((e) => JSON.stringify(e)).join(', ')}; eased / linear is the median (range) of ${ROUNDS} rounds, each ${EASE_CHUNKS} pairs of ${EASE_FRAMES}-frame chunks with the eases off, then on, on the same timelines (a GC before each round, ${EASE_WARM} untimed frames after each switch); step ignores eases (its ratio is the control); the goal is eased / linear <= 1.2x`,
       `load average (1 min) ${round(loadBefore)} at the start, ${round(loadavg()[0])} at the end, on ${availableParallelism()} cores`,
       `ns/object: best of ${ROUNDS} interleaved rounds in process CPU time, a full GC before each; bytes/frame: all allocations in the frame loop (sampling heap profiler, 2,000 frames)`,
     ],
