@@ -106,6 +106,14 @@ function expectSame(fast: SceneWire, slow: SceneWire): void {
   expect(fast.keyEases).toEqual(slow.keyEases);
 }
 
+/** The fast path gives up on `text`, which parseScene rejects, and the worker's reply carries parseScene's own errors. */
+function expectLeftToParseScene(text: string, name: string, label: string): void {
+  expect(packScene(text, name), label).toBeNull();
+  const slow = parseScene(text, name);
+  expect(slow.ok, label).toBe(false);
+  expect(parseReply(text, name).reply, label).toEqual({ ok: false, errors: slow.ok ? [] : slow.errors });
+}
+
 describe('packScene (the parse worker fast path)', () => {
   it('packs random valid scenes exactly as parseScene + toWire do', () => {
     fc.assert(fc.property(sceneDoc, (doc) => {
@@ -193,13 +201,7 @@ describe('packScene (the parse worker fast path)', () => {
   });
 
   it('gives up on every bad file; the reply carries the errors parseScene gives', () => {
-    for (const c of cases) {
-      const t = textOf(c);
-      expect(packScene(t, 'bad.json'), c.name).toBeNull();
-      const r = parseScene(t, 'bad.json');
-      expect(r.ok, c.name).toBe(false);
-      expect(parseReply(t, 'bad.json').reply, c.name).toEqual({ ok: false, errors: r.ok ? [] : r.errors });
-    }
+    for (const c of cases) expectLeftToParseScene(textOf(c), 'bad.json', c.name);
   });
 
   it('sees repeated keys JSON.parse would silently drop, even with colons and escapes in strings', () => {
@@ -211,12 +213,7 @@ describe('packScene (the parse worker fast path)', () => {
       // an escaped colon in a kept string balances the count of a dropped property: the fast path must still give up
       t.replace('"name":"Test"', '"name":"dropped","name":"T\\u003aest"'),
     ];
-    for (const r of repeats) {
-      expect(packScene(r, 'dup.json'), r.slice(0, 80)).toBeNull();
-      const slow = parseScene(r, 'dup.json');
-      expect(slow.ok).toBe(false);
-      expect(parseReply(r, 'dup.json').reply).toEqual({ ok: false, errors: slow.ok ? [] : slow.errors });
-    }
+    for (const r of repeats) expectLeftToParseScene(r, 'dup.json', r.slice(0, 80));
   });
 
   it('gives up on objects arrays that are not JSON between their elements, or not objects, or twice at the root', () => {

@@ -19,13 +19,18 @@ export interface EarlyOpen extends EarlyReply {
   readonly url: string;
 }
 
+/** A new parse worker (parse.worker.ts); throws where workers cannot start. The one place it is made, here and for parser.ts. */
+export function startParseWorker(): Worker {
+  return new Worker(new URL('./parse.worker.ts', import.meta.url), { type: 'module', name: 'scene-parser' });
+}
+
 /** Starts the worker on `url` (see the header). */
 export function openEarly(url: string): EarlyOpen {
   const at = performance.now();
   let worker: Worker | null = null;
   const reply = new Promise<UrlReply | null>((done) => {
     try {
-      worker = new Worker(new URL('./parse.worker.ts', import.meta.url), { type: 'module', name: 'scene-parser' });
+      worker = startParseWorker();
       worker.onmessage = (e: MessageEvent<UrlReply>) => done(e.data);
       worker.onerror = (e) => {
         e.preventDefault();

@@ -10,7 +10,7 @@
 // export controls load right after start, outside the first load.
 import type { SessionStore } from '../session/store';
 import { button } from '../widgets/dom';
-import type { ExportController, ExportFrames } from './export';
+import type { ExportFrames } from './export';
 import { Interchange, isInterchangeFile } from './interchange';
 import { NotesView } from './notes';
 import { type FileMessages, SceneFiles } from './open';
@@ -38,10 +38,6 @@ export class FileFeatures {
   readonly files: SceneFiles;
   /** glTF / XML import and .glb export (src/io, loaded on demand). */
   readonly interchange: Interchange;
-  /** Issue 12's pictures and video: the controls, once their module has loaded (see `exporterReady`). */
-  exporter: ExportController | null = null;
-  /** Resolves when the export controls are in the toolbar. */
-  readonly exporterReady: Promise<ExportController>;
   private readonly notes = new NotesView();
 
   constructor(private readonly host: FileFeaturesHost) {
@@ -57,16 +53,14 @@ export class FileFeatures {
     });
     // The export controls (and their panel) are a module of their own, loaded at once but not
     // part of the first load: nothing can be exported before a scene is up anyway.
-    this.exporterReady = import('./export').then(({ ExportController }) => {
+    import('./export').then(({ ExportController }) => {
       const exporter = new ExportController({
         store, frames: host.frames, viewportSize: () => host.viewportSize(),
         error: (l) => messages.error(l), status: (m) => messages.status(m, 6000),
       });
       host.viewSlot.after(exporter.panel.controls);
       host.stage.append(exporter.panel.progress);
-      return (this.exporter = exporter);
-    });
-    this.exporterReady.catch((e: unknown) => messages.error([`The export controls could not load: ${e instanceof Error ? e.message : String(e)}`]));
+    }).catch((e: unknown) => messages.error([`The export controls could not load: ${e instanceof Error ? e.message : String(e)}`]));
   }
 
   /** Opens chosen or dropped files: glTF / XML (with their resources) through io, else the first scene .json. */

@@ -15,6 +15,7 @@
 import { parseScene, type Scene, type SceneError } from '../../scene';
 import { fromWire, type SceneWire } from '../../scene/wire';
 import type { FetchFailure } from './loader';
+import { startParseWorker } from './early';
 
 /** A message to the worker. */
 export interface ParseRequest {
@@ -175,7 +176,7 @@ function getWorker(): Worker | null {
   if (worker) return worker;
   if (typeof Worker === 'undefined') return null;
   try {
-    adopt(new Worker(new URL('./parse.worker.ts', import.meta.url), { type: 'module', name: 'scene-parser' }));
+    adopt(startParseWorker());
   } catch {
     return null;
   }
