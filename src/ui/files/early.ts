@@ -11,17 +11,13 @@
 // against the page, messages name it as given.
 // Cost: one worker, one message.
 import { baseName } from './loader';
+import { startParseWorker } from './parseworker';
 import type { EarlyReply, UrlReply, UrlRequest } from './parser';
 
 /** The start scene's load under way on the worker. */
 export interface EarlyOpen extends EarlyReply {
   /** The URL as given (`?scene=`). */
   readonly url: string;
-}
-
-/** A new parse worker (parse.worker.ts); throws where workers cannot start. The one place it is made, here and for parser.ts. */
-export function startParseWorker(): Worker {
-  return new Worker(new URL('./parse.worker.ts', import.meta.url), { type: 'module', name: 'scene-parser' });
 }
 
 /** Starts the worker on `url` (see the header). */

@@ -15,7 +15,7 @@
 import { parseScene, type Scene, type SceneError } from '../../scene';
 import { fromWire, type SceneWire } from '../../scene/wire';
 import type { FetchFailure } from './loader';
-import { startParseWorker } from './early';
+import { startParseWorker } from './parseworker';
 
 /** A message to the worker. */
 export interface ParseRequest {
