@@ -7,6 +7,8 @@ export default defineConfig({
   base: './',
   build: {
     target: 'es2022',
+    // every browser with WebGL2 and ES2022 has <link rel=modulepreload>: no polyfill
+    modulePreload: { polyfill: false },
     // terser with module-level compression shaves ~0.8 KiB gzipped off the
     // first load against the default minifier (the 60 KiB budget is tight)
     minify: 'terser',

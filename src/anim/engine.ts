@@ -6,12 +6,23 @@
 // nodes are processed parents-first in a precomputed order (no recursion);
 // matrices are affine. update() and the evaluate* methods allocate nothing
 // (frames reach the timelines by reference, see FrameRef).
+// Playback: a node whose frame is still strictly inside the segment of its
+// last evaluation (Timeline.playbackSpan, kept per node until its timeline,
+// pose or mode changes) skips the timeline's search and checks; in
+// polar-slerp its kernel and world product run fused (kernels.ts
+// polarSlerpInto). Same numbers as Timeline.evaluate, bit for bit
+// (tests/anim/playback.test.ts).
 // Cost: update is a flag check per node plus one kernel and one affine
-// product per changed node (~100 ns per animated object in polar-slerp, see
-// bench/engine.bench.ts); evaluateAll O(n); evaluateWorld O(depth).
+// product per changed node (~80-95 ns per animated object in polar-slerp on
+// the 2-core test machine, see bench/engine.bench.ts); evaluateAll O(n);
+// evaluateWorld O(depth).
 import type { Mode } from './mode';
 import type { FrameRef, Timeline } from './timeline';
 import { copyMatrix, graphOrder, multiplyAffine, sameMatrix } from './graph';
+import { type Segment, polarSlerpInto, runKernel } from './kernels';
+import { STRIDE } from './keys';
+import { LINEAR_CURVE } from './ease';
+import { bezierEaseAt } from '../math';
 
 /** One animated node: its name, parent index (-1 for a root), timeline and mode override. */
 export interface EngineNode {
@@ -38,6 +49,11 @@ const scratch = new Float64Array(16);
 const mulAffine = multiplyAffine;
 const copy = copyMatrix;
 const same = (a: Float64Array, o: number, b: Float64Array) => sameMatrix(a, o, b, 0);
+const polarSlerp = polarSlerpInto;
+const run = runKernel;
+const ease = bezierEaseAt;
+/** The segment of the playback path's kernel calls (the timeline's own is module-private there). */
+const seg: Segment = { a: 0, b: 0, h: 0, t: 0 };
 
 /** Evaluates a scene graph of timelines frame by frame. */
 export class Engine {
@@ -71,6 +87,14 @@ export class Engine {
   private readonly versions: Int32Array;
   private readonly held: Int32Array;
   private readonly changedBuf: Int32Array;
+  /**
+   * Per node, the segment its last evaluation was inside (Timeline.playbackSpan):
+   * first and last frame, length and packed offset at spans[4i..], its ease
+   * curve, and its timeline's packed data (null: no span, evaluate in full).
+   */
+  private readonly spans: Float64Array;
+  private readonly spanCurves: Float64Array[];
+  private readonly spanData: (Float64Array | null)[];
   /** changedBuf.subarray(0, count), made once per count: update() returns them without allocating. */
   private readonly changedViews: (Int32Array | null)[];
   private listeners: ChangeListener[] = [];
@@ -104,6 +128,9 @@ export class Engine {
     this.versions = Int32Array.from(nodes, (node) => node.timeline.version);
     this.held = new Int32Array(n).fill(-2);
     this.changedBuf = new Int32Array(n);
+    this.spans = new Float64Array(4 * n);
+    this.spanCurves = new Array<Float64Array>(n).fill(LINEAR_CURVE);
+    this.spanData = new Array<Float64Array | null>(n).fill(null);
     this.changedViews = new Array<Int32Array | null>(n + 1).fill(null);
   }
 
@@ -226,7 +253,8 @@ export class Engine {
   update(): Int32Array {
     const changed = this.changedBuf;
     // Fields read once into locals: the loop makes calls, after which V8 would load each field again.
-    const { order, parents, timelines, versions, dirty, held, modes, localViews, worldBuf, localBuf, worldChanged, clock } = this;
+    const { order, parents, timelines, versions, dirty, held, modes, localViews, worldBuf, localBuf, worldChanged, clock, spans, spanCurves, spanData } = this;
+    const frame = clock.frame;
     const n = this.size;
     const sceneMode = this.sceneMode;
     const frameDirty = this.frameDirty;
@@ -239,11 +267,39 @@ export class Engine {
       let moved: boolean;
       if (allDirty || dirty[i] === 1 || timeline.version !== versions[i]) moved = this.refreshLocal(i);
       else if (frameDirty && timeline.size > 1) {
-        // A frame change (the playback path): evaluate in place; the same key held before and after means no change.
-        timeline.evaluateAt(localViews[i], clock, modes[i] ?? sceneMode);
-        const key = timeline.heldKey;
-        moved = !(key >= 0 && key === held[i]);
-        held[i] = key;
+        const mode = modes[i] ?? sceneMode;
+        const d = spanData[i];
+        const s = 4 * i;
+        if (d !== null && frame > spans[s] && frame < spans[s + 1] && mode !== 'step') {
+          // Still inside the segment of the last evaluation: evaluateAt's steps without its search and checks.
+          seg.a = spans[s + 3] | 0; // an integer: a double here would turn every Segment's field into a double
+          seg.b = seg.a + STRIDE;
+          seg.h = spans[s + 2];
+          seg.t = (frame - spans[s]) / seg.h;
+          const curve = spanCurves[i];
+          let over = false;
+          if (curve !== LINEAR_CURVE) {
+            ease(seg, curve, 0);
+            over = !(seg.t >= 0 && seg.t <= 1);
+          }
+          held[i] = -1;
+          if (mode === 'polar-slerp') {
+            // The default mode: kernel and world product in one pass (polar-slerp's overshoot kernel is itself).
+            polarSlerp(localBuf, worldBuf, 16 * i, p < 0 ? -1 : 16 * p, d, seg);
+            worldChanged[i] = 1;
+            changed[count++] = i;
+            continue;
+          }
+          run(localViews[i], d, seg, mode, over);
+          moved = true;
+        } else {
+          // A frame change (the playback path): evaluate in place; the same key held before and after means no change.
+          timeline.evaluateAt(localViews[i], clock, mode);
+          const key = timeline.heldKey;
+          moved = !(key >= 0 && key === held[i]);
+          held[i] = key;
+          spanData[i] = timeline.playbackSpan(spans, s, spanCurves, i);
+        }
       } else moved = false;
       if (moved || (p >= 0 && worldChanged[p] === 1)) {
         if (p < 0) copy(worldBuf, 16 * i, localBuf, 16 * i);
@@ -335,6 +391,7 @@ export class Engine {
    */
   private refreshLocal(i: number): boolean {
     const timeline = this.timelines[i];
+    this.spanData[i] = null;
     if (timeline.version !== this.versions[i]) {
       this.versions[i] = timeline.version;
       this.dropPose(i);

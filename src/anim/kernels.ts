@@ -10,14 +10,17 @@
 // of math's composeTransform, checked against it in tests/anim/kernels.test.ts):
 // this is the per-frame hot path, and the fused form makes one pass.
 // Invariants: kernels read only packed key data, the segment and module
-// scratch, write only `out`, and allocate nothing. The segment comes in an
+// scratch, write only their output matrices, and allocate nothing. The segment comes in an
 // object, not as number arguments, so the polymorphic dispatch never boxes
 // a double (nor do the helpers' calls).
+// polarSlerpInto is also the engine's fused playback step (the polar-slerp
+// kernel and the world product in one pass).
 // Cost: step 16 copies; linear-matrix 16 lerps; polar-slerp 12 lerps, two
 // sines, a square root and 27 multiply-adds; catmull-rom 12 Hermite terms and
 // three slerps (two with precomputed angles, one with an acos).
 import type { Mode } from './mode';
 import { ARC, DS, DT, M, Q, QIN, QOUT, S, T } from './keys';
+import { copyMatrix } from './graph';
 
 /** The segment being evaluated: offsets of its two packed keys, its length in frames, the fraction. */
 export interface Segment {
@@ -49,12 +52,25 @@ function linearMatrix(out: Float64Array, d: Float64Array, seg: Segment): void {
   for (let i = 0; i < 16; i++) out[i] = d[a + i] + (d[b + i] - d[a + i]) * t;
 }
 
+/** polar-slerp into out[0..16): the timelines' kernel, polarSlerpInto without a world matrix. */
+function polarSlerp(out: Float64Array, d: Float64Array, seg: Segment): void {
+  polarSlerpInto(out, out, 0, LOCAL_ONLY, d, seg);
+}
+
+/** polarSlerpInto's `po` for "the local matrix only". */
+const LOCAL_ONLY = -2;
+
 /**
  * Translation and stretch lerped, rotation slerped, recomposed, in one pass
- * straight into `out`: the mode the studio plays by default, so nothing here
- * is a call or a trip through scratch memory.
+ * straight into local[o..o+16): the mode the studio plays by default, so
+ * nothing here is a call or a trip through scratch memory. Then, from the
+ * local matrix still in registers, world[o..o+16) = world[po..]·local
+ * (graph.ts multiplyAffine's terms in its order: the same numbers), or a
+ * copy of local for po = -1 (a root), or nothing for LOCAL_ONLY. With a
+ * world matrix it is the engine's whole playback step for a node, ~20%
+ * faster than the kernel followed by the product (bench/engine.bench.ts).
  */
-function polarSlerp(out: Float64Array, d: Float64Array, seg: Segment): void {
+export function polarSlerpInto(local: Float64Array, world: Float64Array, o: number, po: number, d: Float64Array, seg: Segment): void {
   const a = seg.a;
   const b = seg.b;
   const t = seg.t;
@@ -83,28 +99,49 @@ function polarSlerp(out: Float64Array, d: Float64Array, seg: Segment): void {
   let s0 = d[i] + (d[j] - d[i]) * t;
   let s1 = d[i + 1] + (d[j + 1] - d[i + 1]) * t;
   let s2 = d[i + 2] + (d[j + 2] - d[i + 2]) * t;
-  out[0] = r00 * s0 + r01 * s1 + r02 * s2;
-  out[1] = r10 * s0 + r11 * s1 + r12 * s2;
-  out[2] = r20 * s0 + r21 * s1 + r22 * s2;
-  out[3] = 0;
+  const m0 = r00 * s0 + r01 * s1 + r02 * s2;
+  const m1 = r10 * s0 + r11 * s1 + r12 * s2;
+  const m2 = r20 * s0 + r21 * s1 + r22 * s2;
   s0 = d[i + 3] + (d[j + 3] - d[i + 3]) * t;
   s1 = d[i + 4] + (d[j + 4] - d[i + 4]) * t;
   s2 = d[i + 5] + (d[j + 5] - d[i + 5]) * t;
-  out[4] = r00 * s0 + r01 * s1 + r02 * s2;
-  out[5] = r10 * s0 + r11 * s1 + r12 * s2;
-  out[6] = r20 * s0 + r21 * s1 + r22 * s2;
-  out[7] = 0;
+  const m4 = r00 * s0 + r01 * s1 + r02 * s2;
+  const m5 = r10 * s0 + r11 * s1 + r12 * s2;
+  const m6 = r20 * s0 + r21 * s1 + r22 * s2;
   s0 = d[i + 6] + (d[j + 6] - d[i + 6]) * t;
   s1 = d[i + 7] + (d[j + 7] - d[i + 7]) * t;
   s2 = d[i + 8] + (d[j + 8] - d[i + 8]) * t;
-  out[8] = r00 * s0 + r01 * s1 + r02 * s2;
-  out[9] = r10 * s0 + r11 * s1 + r12 * s2;
-  out[10] = r20 * s0 + r21 * s1 + r22 * s2;
-  out[11] = 0;
-  out[12] = d[a + T] + (d[b + T] - d[a + T]) * t;
-  out[13] = d[a + T + 1] + (d[b + T + 1] - d[a + T + 1]) * t;
-  out[14] = d[a + T + 2] + (d[b + T + 2] - d[a + T + 2]) * t;
-  out[15] = 1;
+  const m8 = r00 * s0 + r01 * s1 + r02 * s2;
+  const m9 = r10 * s0 + r11 * s1 + r12 * s2;
+  const m10 = r20 * s0 + r21 * s1 + r22 * s2;
+  const m12 = d[a + T] + (d[b + T] - d[a + T]) * t;
+  const m13 = d[a + T + 1] + (d[b + T + 1] - d[a + T + 1]) * t;
+  const m14 = d[a + T + 2] + (d[b + T + 2] - d[a + T + 2]) * t;
+  local[o] = m0; local[o + 1] = m1; local[o + 2] = m2; local[o + 3] = 0;
+  local[o + 4] = m4; local[o + 5] = m5; local[o + 6] = m6; local[o + 7] = 0;
+  local[o + 8] = m8; local[o + 9] = m9; local[o + 10] = m10; local[o + 11] = 0;
+  local[o + 12] = m12; local[o + 13] = m13; local[o + 14] = m14; local[o + 15] = 1;
+  if (po < 0) {
+    if (po !== LOCAL_ONLY) copyMatrix(world, o, local, o);
+    return;
+  }
+  const p0 = world[po], p1 = world[po + 1], p2 = world[po + 2];
+  const p4 = world[po + 4], p5 = world[po + 5], p6 = world[po + 6];
+  const p8 = world[po + 8], p9 = world[po + 9], p10 = world[po + 10];
+  const p12 = world[po + 12], p13 = world[po + 13], p14 = world[po + 14];
+  world[o] = p0 * m0 + p4 * m1 + p8 * m2;
+  world[o + 1] = p1 * m0 + p5 * m1 + p9 * m2;
+  world[o + 2] = p2 * m0 + p6 * m1 + p10 * m2;
+  world[o + 4] = p0 * m4 + p4 * m5 + p8 * m6;
+  world[o + 5] = p1 * m4 + p5 * m5 + p9 * m6;
+  world[o + 6] = p2 * m4 + p6 * m5 + p10 * m6;
+  world[o + 8] = p0 * m8 + p4 * m9 + p8 * m10;
+  world[o + 9] = p1 * m8 + p5 * m9 + p9 * m10;
+  world[o + 10] = p2 * m8 + p6 * m9 + p10 * m10;
+  world[o + 12] = p0 * m12 + p4 * m13 + p8 * m14 + p12;
+  world[o + 13] = p1 * m12 + p5 * m13 + p9 * m14 + p13;
+  world[o + 14] = p2 * m12 + p6 * m13 + p10 * m14 + p14;
+  world[o + 3] = 0; world[o + 7] = 0; world[o + 11] = 0; world[o + 15] = 1;
 }
 
 /** Translation and stretch on time-aware Catmull-Rom (Hermite) splines, rotation on squad. */

@@ -305,6 +305,28 @@ export class Timeline {
     return out;
   }
 
+  /**
+   * For the engine's playback path, after an evaluateAt that found an
+   * in-between (not a hold, an exact key frame or step mode): writes that
+   * segment's first and last frame, their distance and its packed offset
+   * (k·STRIDE) into span[o..o+4), its packed ease (LINEAR_CURVE when linear)
+   * into curves[i], and returns the packed data; otherwise returns null.
+   * While the frame stays strictly inside the span and the timeline's
+   * version does not change, the engine evaluates it with evaluateAt's own
+   * operations (bit-identical) without the search.
+   */
+  playbackSpan(span: Float64Array, o: number, curves: Float64Array[], i: number): Float64Array | null {
+    if (this.heldKey !== -1 || this.stale) return null;
+    const k = this.cursor;
+    const frames = this.keyFrames;
+    span[o] = frames[k];
+    span[o + 1] = frames[k + 1];
+    span[o + 2] = frames[k + 1] - frames[k];
+    span[o + 3] = k * STRIDE;
+    curves[i] = this.anyEase ? this.easeCurves[k] : LINEAR_CURVE;
+    return this.data;
+  }
+
   /** Copies key k's matrix into out. */
   private hold(out: Float64Array, k: number): Float64Array {
     this.heldKey = k;

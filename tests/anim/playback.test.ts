@@ -1,0 +1,155 @@
+// The engine's playback path against the plain evaluation, bit for bit.
+// Engine.update evaluates a node still inside the segment of its last
+// evaluation on its own (no search; in polar-slerp the kernel and the world
+// product fused, kernels.ts polarSlerpInto). Property: after any sequence of
+// frame changes, steps, edits, ease and mode changes and poses, every local
+// and world matrix equals what Timeline.evaluate and the affine product give
+// (poses for posed nodes), bit for bit, and every node whose world matrix
+// changed since the last update is in the list update() returns.
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { type Ease, Engine, type EngineNode, MODES, type Mode, Timeline, multiplyAffine } from '../../src/anim';
+import { random } from './random';
+
+const EASES: Ease[] = ['linear', 'linear', 'ease', 'ease-in', 'ease-out', 'ease-in-out', 'hold', [0.3, -0.4, 0.6, 1.5], [0.1, 0.9, 0.2, 1]];
+
+/** Generic affine matrices (entries in [-2, 2] from a seeded generator: fast-check's doubles lean to values whose products are exact, which would hide a changed order of operations). */
+const arbMatrix = fc.integer().map((seed) => {
+  const rand = random(seed);
+  const m = Array.from({ length: 16 }, () => rand() * 4 - 2);
+  m[3] = m[7] = m[11] = 0;
+  m[15] = 1;
+  return m;
+});
+const arbEase = fc.constantFrom(...EASES);
+const arbMode = fc.constantFrom(...MODES);
+
+/** Keys at increasing integer frames (gaps 1..12) from -5 up, each with a matrix and an ease. */
+const arbKeys = fc.array(fc.record({ gap: fc.integer({ min: 1, max: 12 }), matrix: arbMatrix, ease: arbEase }), { minLength: 1, maxLength: 6 })
+  .map((ks) => {
+    let frame = -5;
+    return ks.map((k) => ({ frame: (frame += k.gap), matrix: k.matrix, ease: k.ease }));
+  });
+
+const arbNode = fc.record({ parentPick: fc.double({ min: 0, max: 1, noNaN: true, maxExcluded: true }), keys: arbKeys, mode: fc.option(arbMode) });
+
+/** A frame: any real in the range, a key frame's neighbourhood, or exactly a key frame. */
+const arbFrame = fc.oneof(
+  fc.double({ min: -8, max: 80, noNaN: true }),
+  fc.integer({ min: -8, max: 80 }),
+  fc.integer({ min: -8, max: 80 }).map((f) => f + 1e-9),
+);
+
+type Op =
+  | { op: 'frame'; frame: number }
+  | { op: 'step'; by: number }
+  | { op: 'mode'; mode: Mode }
+  | { op: 'nodeMode'; node: number; mode: Mode | null }
+  | { op: 'set'; node: number; frame: number; matrix: number[]; ease: Ease }
+  | { op: 'remove'; node: number; pick: number }
+  | { op: 'ease'; node: number; pick: number; ease: Ease }
+  | { op: 'pose'; node: number; matrix: number[] };
+
+const arbOp: fc.Arbitrary<Op> = fc.oneof(
+  { weight: 6, arbitrary: arbFrame.map((frame) => ({ op: 'frame' as const, frame })) },
+  { weight: 12, arbitrary: fc.double({ min: 0.05, max: 3, noNaN: true }).map((by) => ({ op: 'step' as const, by })) },
+  { weight: 1, arbitrary: arbMode.map((mode) => ({ op: 'mode' as const, mode })) },
+  { weight: 1, arbitrary: fc.record({ op: fc.constant('nodeMode' as const), node: fc.nat(), mode: fc.option(arbMode) }) },
+  { weight: 1, arbitrary: fc.record({ op: fc.constant('set' as const), node: fc.nat(), frame: fc.integer({ min: -6, max: 70 }), matrix: arbMatrix, ease: arbEase }) },
+  { weight: 1, arbitrary: fc.record({ op: fc.constant('remove' as const), node: fc.nat(), pick: fc.nat() }) },
+  { weight: 1, arbitrary: fc.record({ op: fc.constant('ease' as const), node: fc.nat(), pick: fc.nat(), ease: arbEase }) },
+  { weight: 1, arbitrary: fc.record({ op: fc.constant('pose' as const), node: fc.nat(), matrix: arbMatrix }) },
+);
+
+function apply(e: Engine, op: Op): void {
+  const n = e.size;
+  if (op.op === 'frame') e.setFrame(op.frame);
+  else if (op.op === 'step') e.setFrame(e.frame + op.by);
+  else if (op.op === 'mode') e.setMode(op.mode);
+  else if (op.op === 'nodeMode') e.setNodeMode(op.node % n, op.mode);
+  else if (op.op === 'set') e.timelineOf(op.node % n).set(op.frame, op.matrix, op.ease);
+  else if (op.op === 'remove') {
+    const t = e.timelineOf(op.node % n);
+    t.remove(t.frames()[op.pick % t.size]);
+  } else if (op.op === 'ease') {
+    const t = e.timelineOf(op.node % n);
+    t.setEase(t.frames()[op.pick % t.size], op.ease);
+  } else e.setPose(op.node % n, op.matrix);
+}
+
+/** Index i of the first differing number of two matrices, or -1 (Object.is: bit for bit, also for -0). */
+function firstDifference(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  for (let i = 0; i < 16; i++) if (!Object.is(a[i], b[i])) return i;
+  return -1;
+}
+
+/** What every node's local and world matrix must be now: poses, else the timeline at the engine's frame in its mode. */
+function expected(e: Engine): { local: Float64Array; world: Float64Array } {
+  const n = e.size;
+  const local = new Float64Array(16 * n);
+  const world = new Float64Array(16 * n);
+  const m = new Float64Array(16);
+  for (let i = 0; i < n; i++) local.set(e.poseOf(i) ?? e.timelineOf(i).evaluate(m, e.frame, e.modeOf(i)), 16 * i);
+  const done = new Uint8Array(n);
+  const visit = (i: number): void => {
+    if (done[i]) return;
+    const p = e.parentOf(i);
+    if (p < 0) world.set(local.subarray(16 * i, 16 * i + 16), 16 * i);
+    else {
+      visit(p);
+      multiplyAffine(world, 16 * i, world, 16 * p, local, 16 * i);
+    }
+    done[i] = 1;
+  };
+  for (let i = 0; i < n; i++) visit(i);
+  return { local, world };
+}
+
+describe('engine playback path', () => {
+  it('matches plain evaluation bit for bit and reports every change, after any operations', () => {
+    fc.assert(fc.property(
+      fc.array(arbNode, { minLength: 1, maxLength: 8 }), arbMode, fc.array(arbOp, { minLength: 1, maxLength: 40 }),
+      (specs, sceneMode, ops) => {
+        const nodes: EngineNode[] = specs.map((s, i) => ({
+          name: `n${i}`, parent: i === 0 ? -1 : Math.floor(s.parentPick * (i + 1)) - 1, timeline: new Timeline(s.keys), mode: s.mode,
+        }));
+        const e = new Engine(nodes, { start: 0, end: 60, fps: 24, mode: sceneMode });
+        let before: Float64Array = new Float64Array(16 * e.size);
+        for (const op of [{ op: 'frame', frame: 0 } as Op, ...ops]) {
+          apply(e, op);
+          const changed = new Set(e.update());
+          const want = expected(e);
+          for (let i = 0; i < e.size; i++) {
+            const where = `node ${i} after ${JSON.stringify(op)}`;
+            expect(firstDifference(e.local(i), want.local.subarray(16 * i)), `local of ${where}`).toBe(-1);
+            expect(firstDifference(e.world(i), want.world.subarray(16 * i)), `world of ${where}`).toBe(-1);
+            if (firstDifference(e.world(i), before.subarray(16 * i)) >= 0) expect(changed.has(i), `change of ${where} reported`).toBe(true);
+          }
+          before = want.world;
+        }
+      },
+    ), { numRuns: 300 });
+  });
+
+  it('stays bit for bit through long sequential playback across every segment, in every mode', () => {
+    const m = (k: number) => [Math.cos(k), Math.sin(k), 0, 0, -Math.sin(k) * 1.5, Math.cos(k) * 1.5, 0.2 * k, 0, 0, 0, 0.5 + k / 10, 0, k, -k, 2 * k, 1];
+    for (const mode of MODES) {
+      const nodes: EngineNode[] = [0, 1, 2].map((i) => ({
+        name: `n${i}`, parent: i - 1,
+        timeline: new Timeline([0, 7, 15, 16, 30].map((frame, k) => ({ frame, matrix: m(k + i), ease: EASES[(k + i) % EASES.length] }))),
+        mode: null,
+      }));
+      const e = new Engine(nodes, { start: 0, end: 30, fps: 24, mode });
+      e.update();
+      for (let k = 0; k < 400; k++) {
+        e.advance(0.37);
+        e.update();
+        const want = expected(e);
+        for (let i = 0; i < 3; i++) {
+          expect(firstDifference(e.local(i), want.local.subarray(16 * i)), `${mode} local ${i} at ${e.frame}`).toBe(-1);
+          expect(firstDifference(e.world(i), want.world.subarray(16 * i)), `${mode} world ${i} at ${e.frame}`).toBe(-1);
+        }
+      }
+    }
+  });
+});
