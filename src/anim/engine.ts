@@ -266,7 +266,8 @@ export class Engine {
       const timeline = timelines[i];
       let moved: boolean;
       if (allDirty || dirty[i] === 1 || timeline.version !== versions[i]) moved = this.refreshLocal(i);
-      else if (frameDirty && timeline.size > 1) {
+      else if (!frameDirty) moved = false;
+      else {
         const mode = modes[i] ?? sceneMode;
         const d = spanData[i];
         const s = 4 * i;
@@ -292,7 +293,8 @@ export class Engine {
           }
           run(localViews[i], d, seg, mode, over);
           moved = true;
-        } else {
+        } else if (timeline.size < 2) moved = false;
+        else {
           // A frame change (the playback path): evaluate in place; the same key held before and after means no change.
           timeline.evaluateAt(localViews[i], clock, mode);
           const key = timeline.heldKey;
@@ -300,7 +302,7 @@ export class Engine {
           held[i] = key;
           spanData[i] = timeline.playbackSpan(spans, s, spanCurves, i);
         }
-      } else moved = false;
+      }
       if (moved || (p >= 0 && worldChanged[p] === 1)) {
         if (p < 0) copy(worldBuf, 16 * i, localBuf, 16 * i);
         else mulAffine(worldBuf, 16 * i, worldBuf, 16 * p, localBuf, 16 * i);
