@@ -12,12 +12,14 @@
 // polar-slerp its kernel and world product run fused (kernels.ts
 // polarSlerpInto). Same numbers as Timeline.evaluate, bit for bit
 // (tests/anim/playback.test.ts).
+// Idle updates (no frame change, no flag set, no timeline edited anywhere:
+// Timeline.edits) return at once.
 // Cost: update is a flag check per node plus one kernel and one affine
 // product per changed node (~80-95 ns per animated object in polar-slerp on
 // the 2-core test machine, see bench/engine.bench.ts); evaluateAll O(n);
 // evaluateWorld O(depth).
 import type { Mode } from './mode';
-import type { FrameRef, Timeline } from './timeline';
+import { type FrameRef, Timeline } from './timeline';
 import { copyMatrix, graphOrder, multiplyAffine, sameMatrix } from './graph';
 import { type Segment, polarSlerpInto, runKernel } from './kernels';
 import { STRIDE } from './keys';
@@ -97,10 +99,16 @@ export class Engine {
   private readonly spanData: (Float64Array | null)[];
   /** changedBuf.subarray(0, count), made once per count: update() returns them without allocating. */
   private readonly changedViews: (Int32Array | null)[];
+  /** The empty change list. */
+  private readonly noChange: Int32Array;
   private listeners: ChangeListener[] = [];
   private posedCount = 0;
   private frameDirty = false;
   private allDirty = true;
+  /** Whether some node's dirty flag may be set (cleared by a full update). */
+  private anyDirty = true;
+  /** Timeline.edits when the last full update began: an idle update with no edit since returns at once. */
+  private seenEdits = -1;
 
   /** Throws RangeError for a bad parent index, a parent cycle or a bad range. */
   constructor(nodes: readonly EngineNode[], options: EngineOptions) {
@@ -132,6 +140,7 @@ export class Engine {
     this.spanCurves = new Array<Float64Array>(n).fill(LINEAR_CURVE);
     this.spanData = new Array<Float64Array | null>(n).fill(null);
     this.changedViews = new Array<Int32Array | null>(n + 1).fill(null);
+    this.noChange = this.changedViews[0] = this.changedBuf.subarray(0, 0);
   }
 
   /** First frame of the range. */
@@ -197,6 +206,7 @@ export class Engine {
     if (mode === this.sceneMode) return;
     this.sceneMode = mode;
     for (let i = 0; i < this.size; i++) if (this.modes[i] === null) this.dirty[i] = 1;
+    this.anyDirty = true;
   }
 
   /** Sets one node's mode override (null follows the scene). */
@@ -204,6 +214,7 @@ export class Engine {
     this.nodes[i].mode = mode;
     this.modes[i] = mode;
     this.dirty[i] = 1;
+    this.anyDirty = true;
   }
 
   /** The mode node i is evaluated in. */
@@ -217,6 +228,7 @@ export class Engine {
     if (!this.posed[i]) this.posedCount++;
     this.posed[i] = 1;
     this.dirty[i] = 1;
+    this.anyDirty = true;
   }
 
   /** Whether node i currently holds an unkeyed pose. */
@@ -233,6 +245,7 @@ export class Engine {
   invalidate(i: number): void {
     this.dropPose(i);
     this.dirty[i] = 1;
+    this.anyDirty = true;
   }
 
   /** Subscribes to changes; returns the unsubscribe function. */
@@ -251,6 +264,9 @@ export class Engine {
    * later updates overwrite; copy it to keep it.
    */
   update(): Int32Array {
+    // Idle (no frame change, flag or edit of any timeline since the last pass): nothing can have changed.
+    if (!this.frameDirty && !this.anyDirty && !this.allDirty && Timeline.edits === this.seenEdits) return this.noChange;
+    this.seenEdits = Timeline.edits;
     const changed = this.changedBuf;
     // Fields read once into locals: the loop makes calls, after which V8 would load each field again.
     const { order, parents, timelines, versions, dirty, held, modes, localViews, worldBuf, localBuf, worldChanged, clock, spans, spanCurves, spanData } = this;
@@ -312,6 +328,7 @@ export class Engine {
     }
     this.frameDirty = false;
     this.allDirty = false;
+    this.anyDirty = false;
     const list = this.changedViews[count] ?? (this.changedViews[count] = changed.subarray(0, count));
     if (count > 0) {
       const listeners = this.listeners;
@@ -412,6 +429,7 @@ export class Engine {
     this.posed[i] = 0;
     this.posedCount--;
     this.dirty[i] = 1;
+    this.anyDirty = true;
   }
 
   private clearPoses(): void {

@@ -55,6 +55,8 @@ const at: FrameRef = { frame: 0 };
 
 /** Keyframes of one object, sorted by frame; evaluates any frame in any mode. */
 export class Timeline {
+  /** Grows by one on every successful edit of any timeline: the engine's idle updates check this one number. */
+  static edits = 0;
   /** Grows by one on every successful edit; the engine watches it. */
   version = 0;
   /**
@@ -369,6 +371,7 @@ export class Timeline {
 
   private edited(): void {
     this.version++;
+    Timeline.edits++;
     this.stale = true;
     this.curveKey = -1;
     if (this.cursor >= this.keyFrames.length - 1) this.cursor = 0;

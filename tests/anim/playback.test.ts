@@ -152,4 +152,25 @@ describe('engine playback path', () => {
       }
     }
   });
+
+  it('an idle update reports nothing; an edit, pose or mode change after it is picked up by the next', () => {
+    const keys = (x: number) => [{ frame: 0, matrix: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x, 0, 0, 1] }, { frame: 10, matrix: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x + 10, 0, 0, 1] }];
+    const e = new Engine([{ name: 'a', parent: -1, timeline: new Timeline(keys(0)), mode: null }, { name: 'b', parent: 0, timeline: new Timeline(keys(5)), mode: null }],
+      { start: 0, end: 10, fps: 24, mode: 'polar-slerp' });
+    e.setFrame(2.5);
+    expect([...e.update()]).toEqual([0, 1]);
+    expect([...e.update()]).toEqual([]);
+    new Timeline(keys(1)).set(3, keys(1)[0].matrix); // another engine's timeline: a full pass, no change here
+    expect([...e.update()]).toEqual([]);
+    e.timelineOf(1).set(0, keys(7)[0].matrix);
+    expect([...e.update()]).toEqual([1]);
+    expect(e.world(1)[12]).toBe(2.5 + 7 + 0.25 * (15 - 7));
+    e.setPose(0, keys(100)[0].matrix);
+    expect([...e.update()]).toEqual([0, 1]);
+    expect(e.world(1)[12]).toBe(100 + 9);
+    e.setNodeMode(1, 'step');
+    expect([...e.update()]).toEqual([1]);
+    expect(e.world(1)[12]).toBe(100 + 7);
+    expect([...e.update()]).toEqual([]);
+  });
 });
