@@ -18,6 +18,9 @@ test('primed fields are blank and vacant until the first selection, which shows 
   expect(await values()).toEqual(Array(28).fill('')); // the sample's numbers were blanked
   await expect(body.locator('.object-name')).toHaveText('');
   await expect(page.getByTestId('key-state')).toHaveText('');
+  // Vacant fields cannot take the focus (content-visibility: hidden skips them, as visibility: hidden did).
+  await page.getByLabel('Translation x').evaluate((input) => (input as HTMLInputElement).focus());
+  expect(await page.evaluate(() => document.activeElement?.getAttribute('aria-label') ?? null)).toBeNull();
 
   await page.locator('[data-testid=object-item][data-name=Box] .row').click();
   await expect(body).toBeVisible();

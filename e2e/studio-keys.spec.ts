@@ -117,6 +117,24 @@ test('a manipulator drag is one undoable edit; t r y pick the manipulator', asyn
   }
 });
 
+test('keying a new frame adds one marker and undo removes it; the other markers stay the same elements', async ({ page }) => {
+  await selectObject(page, 'Box');
+  await expectMarkers(page, [0, 10, 20]);
+  // Tag the shown markers (a page-side property, not an attribute), then key frame 5 and undo.
+  await page.getByTestId('keyframe-marker').evaluateAll((els) => els.forEach((e, k) => { (e as HTMLElement & { tag?: number }).tag = k; }));
+  const tags = () => page.getByTestId('keyframe-marker').evaluateAll((els) => els.map((e) => [e.getAttribute('data-frame'), (e as HTMLElement & { tag?: number }).tag ?? null]));
+  for (let i = 0; i < 5; i++) await page.keyboard.press(']');
+  await page.keyboard.press('n');
+  await expect.poll(tags).toEqual([['0', 0], ['5', null], ['10', 1], ['20', 2]]); // in frame order, one new element
+  await page.keyboard.press('Control+z');
+  await expect.poll(tags).toEqual([['0', 0], ['10', 1], ['20', 2]]);
+  // Another object's keys at other frames: the elements are rewritten in place, in frame order.
+  await selectObject(page, 'Ball');
+  await expect.poll(tags).toEqual([['0', 0]]);
+  await selectObject(page, 'Box');
+  await expect.poll(tags).toEqual([['0', 0], ['10', null], ['20', null]]);
+});
+
 test('p toggles parent-space manipulation; the handles follow the parent', async ({ page }) => {
   await page.keyboard.press('}'); // no selection: a hint, no jump
   await expect(page.getByTestId('status')).toContainText('Select an object');

@@ -119,7 +119,7 @@ export class Toolbar {
   }
 
   setRange(end: number): void {
-    this.end.textContent = `/ ${end}`;
+    setText(this.end, `/ ${end}`);
   }
 
   setFps(fps: number): void {

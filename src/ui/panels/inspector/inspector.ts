@@ -8,7 +8,9 @@
 // Invariants: until the fields arrive, the latest show / setKeyState /
 // setMatrix are remembered and replayed once, so nothing a caller said is
 // lost; after that the shell only forwards. With no selection the fields are
-// vacant (invisible, unfocusable, no height) but keep their style and layout.
+// vacant (skipped: invisible, unfocusable, no height) but keep the style and
+// layout they got as they arrived, so the first selection restyles the body
+// alone and lays out only the fields whose text it writes.
 // Cost: one dynamic import and the fields' DOM (~200 ms CPU on a slow
 // machine), at idle when preloaded; O(1) per call.
 import { el } from '../../widgets/dom';
@@ -38,8 +40,8 @@ export class Inspector {
   show(info: InspectorInfo | null): void {
     this.info = info;
     this.empty.hidden = !!info;
-    // No selection: the fields are vacant (studio.css: invisible, no height, still styled and laid out, kept
-    // from focus and the pointer by visibility: hidden), so the first selection only reveals them.
+    // No selection: the fields are vacant (studio.css: content-visibility: hidden, no height; styled and laid
+    // out before they first went vacant, see load), so the first selection only reveals them.
     this.fields?.body.classList.toggle('vacant', !info);
     if (info) this.fields ? this.fields.show(info) : this.load();
   }
@@ -67,6 +69,9 @@ export class Inspector {
       this.element.append(f.body);
       f.prime();
       this.fields = f;
+      // Style and lay the fields out now (at idle when preloaded), while they still show: vacant, their
+      // contents are skipped, and would otherwise wait for the first selection to be styled and laid out.
+      if (!this.info) void f.body.offsetHeight;
       this.show(this.info); // vacant, or the selection's facts
       if (this.keyState) f.setKeyState(...this.keyState);
       if (this.matrix) f.setMatrix(this.matrix);

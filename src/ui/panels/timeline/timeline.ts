@@ -10,12 +10,14 @@
 // (`data-testid=keyframe-marker`, `data-frame`); scrubbing reports integer
 // frames clamped to the range; hidden means `visibility: hidden` after the fade.
 // Cost: ticks rebuilt on range / width change (<= ~200 elements); markers
-// rewritten only when the key list changes, and then only the markers whose
-// frame differs; setFrame touches two styles.
+// touched only when the key list changes, and then only for the keys added
+// or removed (one insert or removal for a key set or undone); setFrame
+// touches two styles.
 import type { SessionStore } from '../../session/store';
 import { el, setAttr } from '../../widgets/dom';
 import { clampFrame } from '../../session/playback';
 import { releaseFocus } from '../../input/pointer';
+import { reuseSorted } from '../../widgets/reuse';
 import { tickFrames, tickSteps } from '../../widgets/ticks';
 
 /** How close (px) to the bottom edge the pointer must come to reveal the strip. */
@@ -44,6 +46,8 @@ export class TimelineStrip {
   private end = 0;
   private frame = 0;
   private keyFrames: readonly number[] = [];
+  /** The frames of the markers shown, in DOM order. */
+  private markerFrames: readonly number[] = [];
   private selectedKeys: ReadonlySet<number> = new Set();
   private tickWidth = -1;
   private scrubbing = false;
@@ -135,23 +139,49 @@ export class TimelineStrip {
     return span <= 0 ? 0 : ((frame - this.start) / span) * 100;
   }
 
-  /** One marker per key, reusing the elements already there and writing only what differs (a selection whose keys sit at the same frames touches nothing). */
+  /**
+   * One marker per key: a shown key keeps its marker, an added key inserts one,
+   * a removed key's marker goes or is rewritten for a new key at its place
+   * (widgets/reuse.ts), and in each only what differs is written; so keying a
+   * frame touches one marker, not every marker after it.
+   */
   private placeMarkers(): void {
-    const list = this.markers.children;
-    while (list.length > this.keyFrames.length) list[list.length - 1].remove();
-    const fresh: HTMLElement[] = [];
-    for (let k = list.length; k < this.keyFrames.length; k++) fresh.push(el('div', { class: 'tl-marker', testid: 'keyframe-marker' }));
-    const kept = list.length;
+    const shown = Array.from(this.markers.children) as HTMLElement[];
+    const plan = reuseSorted(this.markerFrames, this.keyFrames);
+    let last = -1; // the last shown marker kept so far
+    let fresh: HTMLElement[] = []; // new markers waiting to go in before shown[last + 1], in one insertion
+    const insert = () => {
+      if (fresh.length === 0) return;
+      const before = shown[last + 1];
+      if (before) before.before(...fresh);
+      else this.markers.append(...fresh);
+      fresh = [];
+    };
     this.keyFrames.forEach((f, k) => {
-      const m = k < kept ? (list[k] as HTMLElement) : fresh[k - kept]; // new markers are filled before they join the page
-      setAttr(m, 'data-frame', String(f));
-      setAttr(m, 'title', `key at frame ${f}`);
-      const left = `${this.percent(f)}%`;
-      if (m.style.left !== left) m.style.left = left;
-      m.classList.toggle('current', f === this.frame);
-      m.classList.toggle('selected', this.selectedKeys.has(f));
+      const from = plan[k];
+      if (from >= 0) {
+        insert();
+        for (let r = last + 1; r < from; r++) shown[r].remove();
+        last = from;
+        this.fillMarker(shown[from], f);
+      } else {
+        const m = el('div', { class: 'tl-marker', testid: 'keyframe-marker' });
+        this.fillMarker(m, f); // filled before it joins the page
+        fresh.push(m);
+      }
     });
-    if (fresh.length > 0) this.markers.append(...fresh);
+    insert();
+    for (let r = last + 1; r < shown.length; r++) shown[r].remove();
+    this.markerFrames = this.keyFrames;
+  }
+
+  private fillMarker(m: HTMLElement, f: number): void {
+    setAttr(m, 'data-frame', String(f));
+    setAttr(m, 'title', `key at frame ${f}`);
+    const left = `${this.percent(f)}%`;
+    if (m.style.left !== left) m.style.left = left;
+    m.classList.toggle('current', f === this.frame);
+    m.classList.toggle('selected', this.selectedKeys.has(f));
   }
 
   private layoutTicks(): void {
