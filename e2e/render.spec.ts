@@ -141,6 +141,26 @@ test('a shader that fails to compile throws with the info log', async ({ page })
   expect(message).toMatch(/undefinedThing/);
 });
 
+test('a program started ahead (prepareProgram) fails as one made at once: the stage that did not compile, else the link', async ({ page }) => {
+  await open(page, '?manip=none');
+  const vs = '#version 300 es\nout vec3 v;\nvoid main() { v = vec3(1.0); gl_Position = vec4(0.0); }';
+  const badFs = '#version 300 es\nprecision mediump float;\nout vec4 o;\nvoid main() { o = vec4(missingThing); }';
+  const mismatchedFs = '#version 300 es\nprecision mediump float;\nin vec4 v;\nout vec4 o;\nvoid main() { o = v; }';
+  for (const prepared of [false, true]) {
+    const vertex = await page.evaluate((p) => window.demo.shaderError(undefined, undefined, p), prepared);
+    expect(vertex).toMatch(/^WebGL: vertex shader failed to compile:\n.*undefinedThing/s);
+    const fragment = await page.evaluate(([v, f, p]) => window.demo.shaderError(v, f, p), [vs, badFs, prepared] as const);
+    expect(fragment).toMatch(/^WebGL: fragment shader failed to compile:\n.*missingThing/s);
+    const link = await page.evaluate(([v, f, p]) => window.demo.shaderError(v, f, p), [vs, mismatchedFs, prepared] as const);
+    expect(link).toMatch(/^WebGL: program failed to link:\n/);
+  }
+});
+
+test('a program started ahead (prepareProgram) links with the same active uniforms as one made at once', async ({ page }) => {
+  await open(page, '?manip=none');
+  expect(await page.evaluate(() => window.demo.preparedUniforms())).toEqual({ direct: ['uA', 'uColor', 'uM'], prepared: ['uA', 'uColor', 'uM'], distinct: true });
+});
+
 test.describe('at device scale factor 2', () => {
   test.use({ deviceScaleFactor: 2 });
   test('sizes the drawing buffer from clientWidth x devicePixelRatio', async ({ page }) => {

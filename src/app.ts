@@ -94,7 +94,8 @@ export class Studio implements ActionHost {
   private flying = false;
   private readonly framer: Framer;
 
-  constructor(root: HTMLElement) {
+  /** Builds the studio into `root`; `canvas`: the viewport canvas when the page made it (and its context) already. */
+  constructor(root: HTMLElement, canvas?: HTMLCanvasElement) {
     const act = (a: Action) => runAction(this, a);
     const store = this.store;
     const editSelected = <T>(f: (i: number, v: T) => ReturnType<typeof setObjectMode>) => (v: T) => {
@@ -123,7 +124,7 @@ export class Studio implements ActionHost {
     this.layout = new Layout(root, {
       toolbar: this.toolbar.element, outliner: this.outliner.element, inspector: this.inspector.element,
       viewbar: this.viewBar.element, timeline: this.timeline.element, errors: this.errors.element,
-      status: this.status.element, help: this.help.element, drop: drop.element, dock: this.dopesheet.element,
+      status: this.status.element, help: this.help.element, drop: drop.element, dock: this.dopesheet.element, canvas,
     });
     this.renderer = new Renderer(this.layout.canvas, { onContextRestored: () => this.requestDraw() });
     this.fileFeatures = new FileFeatures({

@@ -12,7 +12,7 @@ import {
 } from '../../src/render';
 import { hitManipulator } from '../../src/render/handlehit';
 import { projectPoint, viewProjection } from '../../src/render/ray';
-import { createProgram } from '../../src/render/program';
+import { createProgram, prepareProgram } from '../../src/render/program';
 
 const params = new URLSearchParams(location.search);
 const canvas = document.getElementById('viewport') as HTMLCanvasElement;
@@ -186,14 +186,24 @@ const demo = {
     const total = performance.now() - start;
     return { cpuMs: cpu / frames, frameMs: total / frames, drawCalls: renderer.stats.drawCalls, instances: renderer.stats.instances };
   },
-  /** The error a shader that does not compile throws (the driver's info log included). */
-  shaderError(): string {
+  /** The error a shader that does not compile throws (the driver's info log included); `prepared`: started ahead by prepareProgram. */
+  shaderError(vs = '#version 300 es\nvoid main() { gl_Position = vec4(undefinedThing); }', fs = '#version 300 es\nvoid main() {}', prepared = false): string {
     try {
-      createProgram(renderer.gl, '#version 300 es\nvoid main() { gl_Position = vec4(undefinedThing); }', '#version 300 es\nvoid main() {}');
+      if (prepared) prepareProgram(renderer.gl, vs, fs);
+      createProgram(renderer.gl, vs, fs);
       return 'compiled';
     } catch (e) {
       return (e as Error).message;
     }
+  },
+  /** A program built with and without prepareProgram: its uniform names, each way, and whether the two programs differ. */
+  preparedUniforms(): { direct: string[]; prepared: string[]; distinct: boolean } {
+    const vs = '#version 300 es\nuniform mat4 uM;\nuniform vec3 uA[2];\nvoid main() { gl_Position = uM * vec4(uA[0] + uA[1], 1.0); }';
+    const fs = '#version 300 es\nprecision mediump float;\nuniform vec4 uColor;\nout vec4 o;\nvoid main() { o = uColor; }';
+    const direct = createProgram(renderer.gl, vs, fs);
+    prepareProgram(renderer.gl, vs, fs);
+    const prepared = createProgram(renderer.gl, vs, fs);
+    return { direct: [...direct.uniforms.keys()].sort(), prepared: [...prepared.uniforms.keys()].sort(), distinct: direct.program !== prepared.program };
   },
   /** A fly camera from pane 0's pose, so tests can check controllers against the renderer. */
   fly(): FlyController {

@@ -5,7 +5,7 @@
 // new one is created on `webglcontextrestored`. Cost: shader compiles and mesh
 // uploads, once per context.
 import type { MeshData } from './mesh';
-import { createProgram, deleteProgram, type Program } from './program';
+import { createProgram, deleteProgram, prepareProgram, type Program } from './program';
 import { createMeshTable, deleteMeshTable, type MeshTable } from './geometry';
 import { createOverlay, type OverlayGpu } from './overlay';
 import { createStreamBuffer, type StreamBuffer } from './buffer';
@@ -33,16 +33,26 @@ export interface Gpu {
   readonly emptyVao: WebGLVertexArrayObject;
 }
 
+/** The renderer's programs' sources: vertex, fragment. */
+const PROGRAMS = {
+  lit: [MESH_VS, MESH_FS], ids: [ID_VS, ID_FS], lines: [LINE_VS, LINE_FS], points: [LINE_VS, POINT_FS], outline: [FULLSCREEN_VS, OUTLINE_FS],
+} as const;
+
+/** Starts compiling and linking createGpu's programs on `gl`, so the GPU process works on them until createGpu asks (program.ts prepareProgram). */
+export function prepareGpu(gl: WebGL2RenderingContext): void {
+  for (const [vs, fs] of Object.values(PROGRAMS)) prepareProgram(gl, vs, fs);
+}
+
 /** Builds every program, mesh and target for `gl`. Throws with the info log if a shader fails. */
 export function createGpu(gl: WebGL2RenderingContext, meshes: ReadonlyMap<string, MeshData>, handles: ReadonlyMap<string, MeshData>): Gpu {
   const emptyVao = gl.createVertexArray();
   if (!emptyVao) throw new Error('WebGL: could not create a vertex array (context lost?)');
   return {
-    lit: createProgram(gl, MESH_VS, MESH_FS),
-    ids: createProgram(gl, ID_VS, ID_FS),
-    lines: createProgram(gl, LINE_VS, LINE_FS),
-    points: createProgram(gl, LINE_VS, POINT_FS),
-    outline: createProgram(gl, FULLSCREEN_VS, OUTLINE_FS),
+    lit: createProgram(gl, ...PROGRAMS.lit),
+    ids: createProgram(gl, ...PROGRAMS.ids),
+    lines: createProgram(gl, ...PROGRAMS.lines),
+    points: createProgram(gl, ...PROGRAMS.points),
+    outline: createProgram(gl, ...PROGRAMS.outline),
     meshes: createMeshTable(gl, meshes),
     handles: createMeshTable(gl, handles),
     overlay: createOverlay(gl),

@@ -26,25 +26,87 @@ export function compileShader(gl: WebGL2RenderingContext, type: number, source: 
   return shader;
 }
 
-/** Compiles and links a program; throws with the info log on failure. */
-export function createProgram(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): Program {
-  const vs = compileShader(gl, gl.VERTEX_SHADER, vertexSource);
-  const fs = compileShader(gl, gl.FRAGMENT_SHADER, fragmentSource);
+/** A program whose compile and link were issued, not yet checked (the GL works on it meanwhile). */
+interface Started {
+  readonly program: WebGLProgram;
+  readonly vs: WebGLShader;
+  readonly fs: WebGLShader;
+}
+
+/** Programs started ahead (prepareProgram) per context, by vertex then fragment source. */
+const started = new WeakMap<WebGL2RenderingContext, Map<string, Map<string, Started>>>();
+
+/** Issues a program's compile and link without waiting for them (no status query). */
+function startProgram(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): Started {
+  const vs = gl.createShader(gl.VERTEX_SHADER);
+  const fs = gl.createShader(gl.FRAGMENT_SHADER);
   const program = gl.createProgram();
+  if (!vs || !fs) throw new Error('WebGL: could not create a shader (context lost?)');
   if (!program) throw new Error('WebGL: could not create a program (context lost?)');
+  gl.shaderSource(vs, vertexSource);
+  gl.compileShader(vs);
+  gl.shaderSource(fs, fragmentSource);
+  gl.compileShader(fs);
   gl.attachShader(program, vs);
   gl.attachShader(program, fs);
   gl.linkProgram(program);
+  return { program, vs, fs };
+}
+
+/**
+ * Starts compiling and linking a program that createProgram will ask for
+ * later on this context, so the GPU process works on it meanwhile (the
+ * page's start-up: main.ts, before the studio is built). Cheap: no query.
+ */
+export function prepareProgram(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): void {
+  let byFragment = started.get(gl)?.get(vertexSource);
+  if (byFragment?.has(fragmentSource)) return;
+  if (!byFragment) {
+    const byVertex = started.get(gl) ?? new Map<string, Map<string, Started>>();
+    started.set(gl, byVertex);
+    byFragment = new Map();
+    byVertex.set(vertexSource, byFragment);
+  }
+  byFragment.set(fragmentSource, startProgram(gl, vertexSource, fragmentSource));
+}
+
+/** Forgets what prepareProgram started on `gl` (a restored context: those objects died with the lost one). */
+export function forgetPrepared(gl: WebGL2RenderingContext): void {
+  started.delete(gl);
+}
+
+/** The program prepareProgram started for these sources on `gl` (taken: asked for once), if any. */
+function takeStarted(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): Started | undefined {
+  const byFragment = started.get(gl)?.get(vertexSource);
+  const s = byFragment?.get(fragmentSource);
+  byFragment?.delete(fragmentSource);
+  return s;
+}
+
+/**
+ * Compiles and links a program (or takes the one prepareProgram started);
+ * throws with the info log on failure: a stage that failed to compile is
+ * named, else the link's log. One status query when all is well.
+ */
+export function createProgram(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): Program {
+  const { program, vs, fs } = takeStarted(gl, vertexSource, fragmentSource) ?? startProgram(gl, vertexSource, fragmentSource);
+  const linked = gl.getProgramParameter(program, gl.LINK_STATUS) || gl.isContextLost();
+  const failure = linked ? null : compileFailure(gl, vs, 'vertex') ?? compileFailure(gl, fs, 'fragment') ?? `WebGL: program failed to link:\n${gl.getProgramInfoLog(program) ?? ''}`;
   gl.detachShader(program, vs);
   gl.detachShader(program, fs);
   gl.deleteShader(vs);
   gl.deleteShader(fs);
-  if (!gl.getProgramParameter(program, gl.LINK_STATUS) && !gl.isContextLost()) {
-    const log = gl.getProgramInfoLog(program) ?? '';
+  if (failure !== null) {
     gl.deleteProgram(program);
-    throw new Error(`WebGL: program failed to link:\n${log}`);
+    throw new Error(failure);
   }
   return { program, uniforms: activeUniforms(gl, program) };
+}
+
+/** The message for a shader that failed to compile, or null. */
+function compileFailure(gl: WebGL2RenderingContext, shader: WebGLShader, stage: string): string | null {
+  if (gl.getShaderParameter(shader, gl.COMPILE_STATUS)) return null;
+  return `WebGL: ${stage} shader failed to compile:\n${gl.getShaderInfoLog(shader) ?? ''}`;
 }
 
 /** Every active uniform's location, keyed by name without a trailing "[0]". */

@@ -10,11 +10,12 @@
 // on the GL context. Cost per frame: see painter.ts; render() allocates nothing.
 import type { FrameDesc, Pane } from './frame';
 import type { MeshData } from './mesh';
-import { createGpu, deleteGpu, replaceMeshes, type Gpu } from './gpu';
+import { createGpu, deleteGpu, prepareGpu, replaceMeshes, type Gpu } from './gpu';
 import { handleMeshes } from './manipulator';
 import { builtinMeshes } from './primitives';
 import { paintPane, PaneScratch, pickPane, type DeviceRect } from './painter';
 import type { OffscreenTarget } from './offscreen';
+import { forgetPrepared } from './program';
 
 /** What the last `render` did. */
 export interface RenderStats {
@@ -46,6 +47,20 @@ export interface RendererOptions {
   antialias?: boolean;
 }
 
+/**
+ * The canvas's WebGL2 context with the renderer's attributes (null: no
+ * WebGL2). A later call on the same canvas returns the same context, so the
+ * page can create it ahead of the Renderer, in a task of its own (main.ts:
+ * the first context of a page waits for the GPU process). With `prepare`,
+ * the renderer's shader programs start compiling too (no waiting: the GPU
+ * process compiles them while the page goes on; the Renderer takes them).
+ */
+export function openContext(canvas: HTMLCanvasElement, antialias = true, prepare = false): WebGL2RenderingContext | null {
+  const gl = canvas.getContext('webgl2', { antialias, preserveDrawingBuffer: true, alpha: false, depth: true, stencil: false });
+  if (gl && prepare && !gl.isContextLost()) prepareGpu(gl);
+  return gl;
+}
+
 /** Draws frames into one canvas with WebGL2. */
 export class Renderer {
   readonly canvas: HTMLCanvasElement;
@@ -70,16 +85,19 @@ export class Renderer {
     this.offscreen?.forget();
   };
   private readonly restored = () => {
+    forgetPrepared(this.gl); // programs started before the loss died with it
     this.gpu = createGpu(this.gl, this.meshes, this.handles);
     this.dirty = true;
     this.onContextRestored?.();
   };
 
-  /** Creates a WebGL2 context on `canvas`; throws if WebGL2 is unavailable. Starts with the built-in meshes. */
+  /**
+   * Creates a WebGL2 context on `canvas` (or takes the one openContext made
+   * there, same attributes); throws if WebGL2 is unavailable. Starts with the
+   * built-in meshes.
+   */
   constructor(canvas: HTMLCanvasElement, options: RendererOptions = {}) {
-    const gl = canvas.getContext('webgl2', {
-      antialias: options.antialias ?? true, preserveDrawingBuffer: true, alpha: false, depth: true, stencil: false,
-    });
+    const gl = openContext(canvas, options.antialias ?? true);
     if (!gl) throw new Error('WebGL2 is not available in this browser');
     this.canvas = canvas;
     this.gl = gl;

@@ -23,6 +23,13 @@ export interface LayoutParts {
   drop: HTMLElement;
   /** Docked below the viewport (the dope sheet); hidden panels take no room. */
   dock?: HTMLElement;
+  /** The viewport canvas when the page made it already (viewportCanvas), else a new one. */
+  canvas?: HTMLCanvasElement;
+}
+
+/** A new `canvas#viewport` (the page may make it, and its context, before the studio). */
+export function viewportCanvas(): HTMLCanvasElement {
+  return el('canvas', { attrs: { id: 'viewport', 'aria-label': '3D viewport: right-click or Ctrl+click picks, drag orbits, wheel zooms' } });
 }
 
 /** The page, built into `root` (usually document.body). */
@@ -33,7 +40,7 @@ export class Layout {
   private readonly center: HTMLElement;
 
   constructor(root: HTMLElement, parts: LayoutParts) {
-    this.canvas = el('canvas', { attrs: { id: 'viewport', 'aria-label': '3D viewport: right-click or Ctrl+click picks, drag orbits, wheel zooms' } });
+    this.canvas = parts.canvas ?? viewportCanvas();
     this.panes = el('div', { class: 'panes', attrs: { 'aria-hidden': 'true' } });
     this.stage = el('main', { class: 'stage' }, [this.canvas, this.panes, parts.viewbar, parts.errors, parts.status, parts.timeline]);
     this.center = el('div', { class: 'center' }, parts.dock ? [this.stage, parts.dock] : [this.stage]);
