@@ -2,7 +2,11 @@
 // Invariants: compile and link failures throw an Error carrying the driver's
 // info log (and the shader stage); locations are looked up once, right after
 // linking, and kept in the Program object — never on the GL context. A lost
-// context invalidates every Program; rebuild them with createProgram.
+// context invalidates every Program; rebuild them with createProgram. Status
+// queries wait for the GPU process, so createProgram issues both compiles and
+// the link before its one query (LINK_STATUS; compile statuses only after a
+// failed link), and prepareProgram issues them with no query at all, ahead of
+// the createProgram that takes the result (once).
 // Cost: compile/link once per context; `loc` is a Map lookup.
 
 /** A linked program and its active uniform locations by name (arrays by their base name). */
