@@ -23,13 +23,15 @@
 //   in Paint, and a forced layout inside a handler or frame callback is
 //   already theirs), so handler + frame + that is the interaction's whole CPU.
 // Invariants: the scene is generated here (no file is read from public/ or
-// outside the repository); both pages load the same file; never a pass/fail test.
+// outside the repository); both pages load the same file, served gzipped once
+// (precompressed, as a static host would); never a pass/fail test.
 // Cost: two vite builds, one preview server, ~2-4 minutes of Chromium.
 import { cpSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { chromiumPath } from './chromium';
-import { build, preview } from 'vite';
+import { type Plugin, build, preview } from 'vite';
+import { gzipSync } from 'node:zlib';
 import { chromium, type Browser, type CDPSession, type Page } from '@playwright/test';
 import type { BenchReport } from './report';
 
@@ -478,7 +480,20 @@ export async function run(): Promise<BenchReport> {
   cpSync(join(tmp, 'three-dist'), join(outDir, 'three'), { recursive: true });
   const text = scaleScene(OBJECTS, KEYS);
   writeFileSync(join(outDir, SCENE_FILE), text);
-  const server = await preview({ root, configFile: join(root, 'vite.config.ts'), logLevel: 'silent', build: { outDir }, preview: { port: PORT, strictPort: true, host: '127.0.0.1' } });
+  // The scene goes out gzipped once, as a static host serves a precompressed file: the preview
+  // server would otherwise gzip 25 MB on every request, 1.6-2.2 s of CPU on the 2 cores the pages share.
+  const gzipped = gzipSync(text, { level: 6 });
+  const precompressed: Plugin = {
+    name: 'bench-precompressed-scene',
+    configurePreviewServer(server) {
+      server.middlewares.use((req, res, next) => {
+        if (!req.url?.endsWith(`/${SCENE_FILE}`) || !/\bgzip\b/.test(String(req.headers['accept-encoding']))) return next();
+        res.writeHead(200, { 'Content-Type': 'application/json', 'Content-Encoding': 'gzip', 'Content-Length': gzipped.length });
+        res.end(gzipped);
+      });
+    },
+  };
+  const server = await preview({ root, configFile: join(root, 'vite.config.ts'), logLevel: 'silent', plugins: [precompressed], build: { outDir }, preview: { port: PORT, strictPort: true, host: '127.0.0.1' } });
   const browser = await chromium.launch({
     executablePath: chromiumPath(),
     args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', ...(process.getuid?.() === 0 ? ['--no-sandbox'] : [])],
