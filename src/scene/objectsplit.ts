@@ -11,10 +11,14 @@
 // else (an element that is not an object, a second "objects" array at the
 // root, an array that never closes) marks the split failed, and root() is
 // then null. It only splits: whether each piece is JSON is JSON.parse's call.
-// Cost: one pass over the characters, O(text); no copy but the pieces.
+// Cost: one pass over the text, O(text) (inside an element, runs of numbers
+// are skipped by a native regex scan to the next quote, brace, bracket or
+// colon); no copy but the pieces.
 
 const QUOTE = 0x22, BACKSLASH = 0x5c, COLON = 0x3a, COMMA = 0x2c;
 const OPEN_BRACE = 0x7b, CLOSE_BRACE = 0x7d, OPEN_BRACKET = 0x5b, CLOSE_BRACKET = 0x5d;
+/** The characters that matter inside an element outside its strings (test() with lastIndex: no match array). */
+const STRUCTURE = /["{}[\]:]/g;
 /** Where the split is: before the objects array, inside it, after it. */
 const BEFORE = 0, IN = 1, AFTER = 2;
 /** Inside the array at its own depth: next comes an element or "]", an element, or "," or "]". */
@@ -57,6 +61,12 @@ export class ObjectSplitter {
     }
     let seg = 0; // where this chunk's part of the current piece starts
     for (let i = 0; i < chunk.length; i++) {
+      if (this.depth > 2 && !this.inString) {
+        // Inside an element, outside strings, only these characters matter: jump over number runs.
+        STRUCTURE.lastIndex = i;
+        if (!STRUCTURE.test(chunk)) break;
+        i = STRUCTURE.lastIndex - 1;
+      }
       const c = chunk.charCodeAt(i);
       if (this.inString) {
         if (this.escaped) this.escaped = false;
