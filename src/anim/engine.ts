@@ -205,16 +205,14 @@ export class Engine {
   setMode(mode: Mode): void {
     if (mode === this.sceneMode) return;
     this.sceneMode = mode;
-    for (let i = 0; i < this.size; i++) if (this.modes[i] === null) this.dirty[i] = 1;
-    this.anyDirty = true;
+    for (let i = 0; i < this.size; i++) if (this.modes[i] === null) this.markDirty(i);
   }
 
   /** Sets one node's mode override (null follows the scene). */
   setNodeMode(i: number, mode: Mode | null): void {
     this.nodes[i].mode = mode;
     this.modes[i] = mode;
-    this.dirty[i] = 1;
-    this.anyDirty = true;
+    this.markDirty(i);
   }
 
   /** The mode node i is evaluated in. */
@@ -227,8 +225,7 @@ export class Engine {
     this.poseBuf.set(m, 16 * i);
     if (!this.posed[i]) this.posedCount++;
     this.posed[i] = 1;
-    this.dirty[i] = 1;
-    this.anyDirty = true;
+    this.markDirty(i);
   }
 
   /** Whether node i currently holds an unkeyed pose. */
@@ -244,8 +241,7 @@ export class Engine {
   /** Marks node i for re-evaluation (its timeline changed); drops its pose. */
   invalidate(i: number): void {
     this.dropPose(i);
-    this.dirty[i] = 1;
-    this.anyDirty = true;
+    this.markDirty(i);
   }
 
   /** Subscribes to changes; returns the unsubscribe function. */
@@ -428,6 +424,11 @@ export class Engine {
     if (!this.posed[i]) return;
     this.posed[i] = 0;
     this.posedCount--;
+    this.markDirty(i);
+  }
+
+  /** Flags node i for the next update's refresh (and that update for a full pass). */
+  private markDirty(i: number): void {
     this.dirty[i] = 1;
     this.anyDirty = true;
   }

@@ -52,13 +52,13 @@ function linearMatrix(out: Float64Array, d: Float64Array, seg: Segment): void {
   for (let i = 0; i < 16; i++) out[i] = d[a + i] + (d[b + i] - d[a + i]) * t;
 }
 
+/** polarSlerpInto's `po` for "the local matrix only". */
+const LOCAL_ONLY = -2;
+
 /** polar-slerp into out[0..16): the timelines' kernel, polarSlerpInto without a world matrix. */
 function polarSlerp(out: Float64Array, d: Float64Array, seg: Segment): void {
   polarSlerpInto(out, out, 0, LOCAL_ONLY, d, seg);
 }
-
-/** polarSlerpInto's `po` for "the local matrix only". */
-const LOCAL_ONLY = -2;
 
 /**
  * Translation and stretch lerped, rotation slerped, recomposed, in one pass

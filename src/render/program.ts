@@ -15,21 +15,6 @@ export interface Program {
   readonly uniforms: ReadonlyMap<string, WebGLUniformLocation>;
 }
 
-/** Compiles one shader stage; throws with the info log on failure. */
-export function compileShader(gl: WebGL2RenderingContext, type: number, source: string): WebGLShader {
-  const shader = gl.createShader(type);
-  if (!shader) throw new Error('WebGL: could not create a shader (context lost?)');
-  gl.shaderSource(shader, source);
-  gl.compileShader(shader);
-  if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS) && !gl.isContextLost()) {
-    const log = gl.getShaderInfoLog(shader) ?? '';
-    gl.deleteShader(shader);
-    const stage = type === gl.VERTEX_SHADER ? 'vertex' : 'fragment';
-    throw new Error(`WebGL: ${stage} shader failed to compile:\n${log}`);
-  }
-  return shader;
-}
-
 /** A program whose compile and link were issued, not yet checked (the GL works on it meanwhile). */
 interface Started {
   readonly program: WebGLProgram;
@@ -37,8 +22,11 @@ interface Started {
   readonly fs: WebGLShader;
 }
 
-/** Programs started ahead (prepareProgram) per context, by vertex then fragment source. */
-const started = new WeakMap<WebGL2RenderingContext, Map<string, Map<string, Started>>>();
+/** Programs started ahead (prepareProgram) per context, by their two sources (startedKey). */
+const started = new WeakMap<WebGL2RenderingContext, Map<string, Started>>();
+
+/** One key for a program's vertex and fragment source (no GLSL source holds a NUL). */
+const startedKey = (vertexSource: string, fragmentSource: string) => `${vertexSource}\0${fragmentSource}`;
 
 /** Issues a program's compile and link without waiting for them (no status query). */
 function startProgram(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): Started {
@@ -63,15 +51,10 @@ function startProgram(gl: WebGL2RenderingContext, vertexSource: string, fragment
  * page's start-up: main.ts, before the studio is built). Cheap: no query.
  */
 export function prepareProgram(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): void {
-  let byFragment = started.get(gl)?.get(vertexSource);
-  if (byFragment?.has(fragmentSource)) return;
-  if (!byFragment) {
-    const byVertex = started.get(gl) ?? new Map<string, Map<string, Started>>();
-    started.set(gl, byVertex);
-    byFragment = new Map();
-    byVertex.set(vertexSource, byFragment);
-  }
-  byFragment.set(fragmentSource, startProgram(gl, vertexSource, fragmentSource));
+  const key = startedKey(vertexSource, fragmentSource);
+  let programs = started.get(gl);
+  if (!programs) started.set(gl, (programs = new Map()));
+  if (!programs.has(key)) programs.set(key, startProgram(gl, vertexSource, fragmentSource));
 }
 
 /** Forgets what prepareProgram started on `gl` (a restored context: those objects died with the lost one). */
@@ -81,9 +64,10 @@ export function forgetPrepared(gl: WebGL2RenderingContext): void {
 
 /** The program prepareProgram started for these sources on `gl` (taken: asked for once), if any. */
 function takeStarted(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): Started | undefined {
-  const byFragment = started.get(gl)?.get(vertexSource);
-  const s = byFragment?.get(fragmentSource);
-  byFragment?.delete(fragmentSource);
+  const programs = started.get(gl);
+  const key = startedKey(vertexSource, fragmentSource);
+  const s = programs?.get(key);
+  programs?.delete(key);
   return s;
 }
 
