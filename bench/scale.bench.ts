@@ -21,7 +21,8 @@
 //   row's key and a wheel scroll of its rows, split the same way; beside the
 //   sums above, style + layout + paint counted once (the trace nests Paint
 //   in Paint, and a forced layout inside a handler or frame callback is
-//   already theirs), so handler + frame + that is the interaction's whole CPU.
+//   already theirs), so handler + frame + that is the interaction's whole CPU;
+// - an inspector edit: Enter in the selected object's translation field.
 // Invariants: the scene is generated here (no file is read from public/ or
 // outside the repository); both pages load the same file, served gzipped once
 // (precompressed, as a static host would); never a pass/fail test.
@@ -419,6 +420,24 @@ async function outlinerPress(browser: Browser, page: Page): Promise<Interaction>
   });
 }
 
+/**
+ * An edit in the inspector: the selected object's translation x typed into
+ * its field (outside the measured window), then Enter, which poses the
+ * object (engine, viewport, outliner and the inspector's own fields follow).
+ */
+async function inspectorEdit(browser: Browser, page: Page): Promise<Interaction> {
+  const tx = page.getByLabel('Translation x');
+  const value = Number(await tx.inputValue());
+  await tx.focus();
+  await tx.fill(String(Number.isFinite(value) ? Math.round(value) + 1.5 : 1.5));
+  await page.evaluate('new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)))');
+  const edit = await interaction(browser, page, 'keydown', () => page.keyboard.press('Enter'));
+  const state = await page.getByTestId('key-state').textContent();
+  if (!state?.includes('unkeyed pose')) throw new Error(`the inspector edit did not pose the object (key state "${state}")`);
+  await page.keyboard.press('Escape');
+  return edit;
+}
+
 /** Opens the dope sheet (its toggle) at full scale, then a wheel scroll of its rows and a click on a key in view. */
 async function dopeSheetInteractions(browser: Browser, page: Page): Promise<{ dsScroll: Interaction; dsKey: Interaction }> {
   await page.getByTestId('dopesheet-toggle').click();
@@ -448,7 +467,7 @@ async function dopeSheetInteractions(browser: Browser, page: Page): Promise<{ ds
   return { dsScroll, dsKey };
 }
 
-const DS_LABELS = { dsKey: 'dope sheet click on a key', dsScroll: 'dope sheet wheel scroll', press: 'outliner press on another row (mouse already over it)' } as const;
+const DS_LABELS = { dsKey: 'dope sheet click on a key', dsScroll: 'dope sheet wheel scroll', press: 'outliner press on another row (mouse already over it)', edit: 'inspector edit (Enter in a field)' } as const;
 
 /** Stage results on stderr (SCALE_PROGRESS=1), so a long run shows something before its end. */
 const progress = (line: string) => process.env.SCALE_PROGRESS && console.error(`scale: ${line}`);
@@ -524,9 +543,10 @@ export async function run(): Promise<BenchReport> {
     const ia = await studioInteractions(browser, studio);
     progress(`interactions ${JSON.stringify(ia)}`);
     const press = await outlinerPress(browser, studio.page);
+    const edit = await inspectorEdit(browser, studio.page);
     const ds = await dopeSheetInteractions(browser, studio.page);
-    progress(`dope sheet ${JSON.stringify({ press, ...ds })}`);
-    const all = { ...ia, ...ds, press };
+    progress(`dope sheet ${JSON.stringify({ press, edit, ...ds })}`);
+    const all = { ...ia, ...ds, press, edit };
     const inAll = (x: Interaction) => (x.handlerCpuMs ?? 0) + (x.frameCpuMs ?? 0) + (x.renderOuterCpuMs ?? 0);
     const main = median(studioFrames.map((f) => f.mainMs)), threeMain = median(threeFrames.map((f) => f.mainMs));
     const cpu = median(studioFrames.map((f) => f.mainCpuMs)), threeCpu = median(threeFrames.map((f) => f.mainCpuMs));
@@ -549,8 +569,9 @@ export async function run(): Promise<BenchReport> {
         { measure: 'playback: main-thread task wall time per frame (ms)', studio: task, 'three.js': threeTask },
         { measure: 'playback: rAF interval (ms)', studio: interval, 'three.js': threeInterval },
         ...(['key', 'undo', 'select', 'scroll'] as const).flatMap((k) => interactionRows(LABELS[k], ia[k])),
+        ...interactionRows(DS_LABELS.edit, edit),
         ...(['dsKey', 'dsScroll'] as const).flatMap((k) => interactionRows(DS_LABELS[k], ds[k])),
-        ...(['key', 'undo', 'select', 'press', 'scroll', 'dsKey', 'dsScroll'] as const).map((k) => ({
+        ...(['key', 'undo', 'select', 'press', 'edit', 'scroll', 'dsKey', 'dsScroll'] as const).map((k) => ({
           measure: `${k in DS_LABELS ? DS_LABELS[k as keyof typeof DS_LABELS] : LABELS[k as keyof typeof LABELS]}: in all, handlers + frame callback + style+layout+paint counted once (ms)`,
           studio: `${fmt(inAll(all[k]))} (${fmt(all[k].handlerCpuMs)} + ${fmt(all[k].frameCpuMs)} + ${fmt(all[k].renderOuterCpuMs)})`,
           'three.js': '',
@@ -561,6 +582,7 @@ export async function run(): Promise<BenchReport> {
         'thread CPU: trace events\' thread time on the page\'s main thread (FireAnimationFrame, RunTask), so a loaded machine that deschedules the page does not inflate it; GL calls are queued to the GPU process, not waited for',
         'goals: open <= 3000 ms with no long task over 200 ms; frame callback <= 8 ms; n, undo, select, scroll <= 16 ms and no long task',
         'outliner press: a second selection, the mouse moved over the row before the measured window (the click above includes the move, the hover and Playwright\'s checks, and the first showing of the inspector\'s fields)',
+        'inspector edit: a new translation x typed into the selected object\'s field before the measured window, then Enter (the object is posed); goal <= 16 ms in all and no long task',
         'dope sheet: opened by its toggle after the interactions above; its key click is a mouse press at the key\'s centre (no locator checks in the window); goal <= 16 ms in all and no long task, like the outliner\'s',
         '"in all" counts each style / layout / paint event once: the sums in the rows above also count the trace\'s nested Paint events and the layouts forced inside handlers and frame callbacks',
       ],
@@ -576,7 +598,7 @@ export async function run(): Promise<BenchReport> {
           keyWallMs: ia.key.ms,
           dsKeyMs: ds.dsKey.cpuMs, dsScrollMs: ds.dsScroll.cpuMs,
           keyInAllMs: inAll(ia.key), undoInAllMs: inAll(ia.undo), selectInAllMs: inAll(ia.select), scrollInAllMs: inAll(ia.scroll),
-          dsKeyInAllMs: inAll(ds.dsKey), dsScrollInAllMs: inAll(ds.dsScroll), pressInAllMs: inAll(press),
+          dsKeyInAllMs: inAll(ds.dsKey), dsScrollInAllMs: inAll(ds.dsScroll), pressInAllMs: inAll(press), editInAllMs: inAll(edit),
         },
       },
     };
