@@ -169,7 +169,7 @@ export class Studio implements ActionHost {
       const r = await this.keeper.restore((text, name) => this.files.parseOffPage(text, name)); // big bases parse on the worker
       if (r.kind === 'restored') this.status.show([r.message, ...r.warnings].join(' '), 6000);
       else if (r.kind === 'failed') errors.push(r.message);
-      else if (r.kind === 'legacy' && this.files.loadText(r.text, r.source, { frame: r.frame, selection: r.selection }) === null) {
+      else if (r.kind === 'legacy' && (await this.files.loadText(r.text, r.source, { frame: r.frame, selection: r.selection })) === null) {
         this.keeper.dropLegacy();
         this.status.show('Restored your autosaved session; Examples… opens a fresh scene.', 6000);
       }

@@ -1,7 +1,8 @@
 // Holds the studio's first-load budget: the JavaScript index.html loads before
 // any lazy import stays within 60 KiB gzipped (level 9). A size, not a timing:
 // it does not depend on the machine's speed. Heavy, rarely used parts (glTF,
-// video, zip, the dope sheet and graph editor panels, ...) must load on demand.
+// video, zip, the dope sheet and graph editor panels, the scene validator,
+// ...) must load on demand.
 import { mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -21,5 +22,9 @@ describe('studio first load', () => {
     const firstLoad = Object.keys(size.byFile).map((f) => readFileSync(join(dir, f), 'utf8')).join('\n');
     expect(firstLoad).not.toContain('export-progress');
     expect(readdirSync(join(dir, 'assets')).some((f) => f.endsWith('.js') && readFileSync(join(dir, 'assets', f), 'utf8').includes('export-progress'))).toBe(true);
+    // The validator arrives with the first scene the page reads itself (ui/files/open.ts), in a chunk of its own.
+    const validator = 'is this an Inbetween scene file?';
+    expect(firstLoad).not.toContain(validator);
+    expect(readdirSync(join(dir, 'assets')).some((f) => f.endsWith('.js') && readFileSync(join(dir, 'assets', f), 'utf8').includes(validator))).toBe(true);
   });
 });

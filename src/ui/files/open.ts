@@ -1,12 +1,15 @@
 // Opening and saving scene files for the studio: a chosen or dropped file, a
 // URL (`?scene=`, the examples menu), text from the autosave; and the
 // canonical download. Every load is validated in full before it touches the
-// session. Two paths, one result: loadText parses on the main thread, at once
+// session. Two paths, one result: loadText parses on the main thread
 // (small scenes, the legacy autosave); file open, drop and URL loads go
 // through loadTextAsync, which sends texts over WORKER_TEXT_CHARS to the
 // parse worker (parser.ts) so a big scene does not freeze the page; the
 // `?scene=` start scene is fetched and parsed by the worker itself from the
-// page's first moment (early.ts; prepareEarly, loadEarly).
+// page's first moment (early.ts; prepareEarly, loadEarly). The validator
+// (scene/load.ts and its readers) is a chunk of its own, fetched with the
+// first scene the page reads or reports on itself, not with the studio: the
+// worker has its own copy, and a big scene never needs the page's.
 // Invariants: a failed load reports `FILE: path: problem` lines (the same on
 // both paths) and leaves the current session exactly as it was; when loads
 // overlap, only the latest one started installs (an older one finishing
@@ -14,7 +17,7 @@
 // changes, so saving twice gives identical bytes for free.
 // Cost: O(file size) per load (on the worker above the threshold, where the
 // text is decoded too); O(scene size) for the first save after a change.
-import { formatErrors, parseScene, type Scene, type SceneError } from '../../scene';
+import type { Scene, SceneError } from '../../scene';
 import type { InstallOptions, SessionStore } from '../session/store';
 import { sceneFileName } from '../widgets/format';
 import { downloadText } from './files';
@@ -23,6 +26,9 @@ import type { EarlyReply, ParseOutcome } from './parser';
 
 /** What the worker's own load of the start scene gives (parser.ts parseEarly). */
 type EarlyOutcome = ParseOutcome | FetchFailure | null;
+
+/** The validator's chunk (parseScene, formatErrors); the import is cached, so calling it early only starts the fetch. */
+const validator = () => import('../../scene/load');
 
 /** Texts longer than this (in UTF-16 units, about 1 MB) are parsed on the worker by loadTextAsync. */
 export const WORKER_TEXT_CHARS = 1 << 20;
@@ -49,6 +55,7 @@ export class SceneFiles {
 
   /** Reads and opens a file the user chose or dropped. */
   async openFile(file: File): Promise<void> {
+    void validator().catch(() => {}); // fetched while the file is read (a failure shows where it is awaited)
     let errors: string[] | null;
     try {
       errors = await this.loadTextAsync(file, file.name);
@@ -91,14 +98,23 @@ export class SceneFiles {
 
   /** Fetches and installs a scene URL (its body read by loadTextAsync: a big one on the worker); returns the error lines, or null on success. */
   async loadUrl(url: string): Promise<string[] | null> {
+    void validator().catch(() => {}); // fetched beside the scene
     const r = await fetchBlob(url);
     return r.ok ? this.loadTextAsync(r.blob, url) : [r.message];
   }
 
-  /** Validates and installs scene text on the main thread, at once; returns the error lines, or null on success. */
-  loadText(text: string, source: string, options: InstallOptions = {}): string[] | null {
+  /**
+   * Validates and installs scene text on the main thread (once the
+   * validator's chunk is in); resolves to the error lines, or null on
+   * success. It counts as the latest load from the call on: an earlier
+   * load finishing later installs nothing, and so does this one when a
+   * later load starts before the chunk arrives (resolving to null).
+   */
+  async loadText(text: string, source: string, options: InstallOptions = {}): Promise<string[] | null> {
     const name = baseName(source);
-    ++this.generation;
+    const generation = ++this.generation;
+    const { parseScene } = await validator();
+    if (generation !== this.generation) return null;
     return this.finish(parseScene(text, name), text, source, options);
   }
 
@@ -129,8 +145,8 @@ export class SceneFiles {
     return parseSceneText(text, name);
   }
 
-  private finish(r: { ok: true; scene: Scene } | { ok: false; errors: SceneError[] }, text: string | Blob, source: string, options: InstallOptions): string[] | null {
-    if (!r.ok) return formatErrors(baseName(source), r.errors);
+  private async finish(r: { ok: true; scene: Scene } | { ok: false; errors: SceneError[] }, text: string | Blob, source: string, options: InstallOptions): Promise<string[] | null> {
+    if (!r.ok) return (await validator()).formatErrors(baseName(source), r.errors);
     this.store.install(r.scene, source, { ...options, text });
     return null;
   }

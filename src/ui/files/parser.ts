@@ -12,7 +12,8 @@
 // never depends on the worker; nothing here touches the session; one worker
 // serves every request (ids match replies).
 // Cost: O(text) on the worker plus O(keys) here, in tasks of about TASK_MS.
-import { parseScene, type Scene, type SceneError } from '../../scene';
+import type { Scene, SceneError } from '../../scene';
+import { parseScene } from '../../scene/load';
 import { fromWire, type SceneWire } from '../../scene/wire';
 import type { FetchFailure } from './loader';
 import { startParseWorker } from './parseworker';

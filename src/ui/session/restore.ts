@@ -14,7 +14,8 @@
 import { Timeline } from '../../anim/timeline';
 import { isMode } from '../../anim/mode';
 import { isEase, isLoopMode } from '../../anim';
-import { formatErrors, parseScene, type Scene, type SceneError } from '../../scene';
+import type { Scene, SceneError } from '../../scene';
+import { formatErrors, parseScene } from '../../scene/load';
 
 /** The saver, for a restored copy that must be written out whole (the restore chunk carries it). */
 export { serializeScene } from '../../scene/serialize';

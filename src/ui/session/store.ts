@@ -8,7 +8,7 @@
 // (callers validate first); the selection is -1 or a valid object index.
 // Cost: O(1) per call plus the listeners' work.
 import type { Scene } from '../../scene';
-import { createEngine } from '../../scene';
+import { createEngine } from '../../scene/runtime';
 import { applyEdit, type Edit, type Session } from './edits';
 import { History } from './history';
 import { Emitter } from './signal';

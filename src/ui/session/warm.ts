@@ -8,7 +8,8 @@
 // the throwaway session is dropped afterwards.
 // Cost: a few ms once, at idle; O(KEYS x ROUNDS), independent of the scene.
 import { Timeline, type Mode } from '../../anim';
-import { createEngine, type Scene } from '../../scene';
+import type { Scene } from '../../scene';
+import { createEngine } from '../../scene/runtime';
 import { applyEdit, keyPose } from './edits';
 
 /**

@@ -9,7 +9,8 @@
 // (the export controller cancels when another scene is loaded).
 // Cost: begin O(scene); render one engine update (O(nodes)) plus the
 // renderer's offscreen draw and a width x height x 4 byte read-back.
-import { cloneScene, createEngine, type Scene } from '../../scene';
+import type { Scene } from '../../scene';
+import { cloneScene, createEngine } from '../../scene/runtime';
 import type { Renderer } from '../../render';
 import { DrawList } from './drawlist';
 

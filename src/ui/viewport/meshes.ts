@@ -5,7 +5,8 @@
 // whose OBJ text does not parse is left out (objects naming it are skipped by
 // the renderer; parseScene already rejects such files).
 // Cost: built-ins generated once; OBJ parsing per declared mesh per load.
-import { resolveMesh, type Scene } from '../../scene';
+import type { Scene } from '../../scene';
+import { resolveMesh } from '../../scene/runtime';
 import type { MeshData } from '../../render/mesh';
 import { builtinMeshes } from '../../render/primitives';
 

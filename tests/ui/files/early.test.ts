@@ -108,7 +108,7 @@ describe('loadEarly (the start scene from the worker)', () => {
   it('installs the scene the main-thread load gives, with the body as the autosave Blob, and keeps the worker', async () => {
     const text = JSON.stringify({ ...base(), name: 'Early' });
     const a = files(), b = files();
-    expect(a.files.loadText(text, 'scenes/e.json')).toBeNull();
+    expect(await a.files.loadText(text, 'scenes/e.json')).toBeNull();
     serve(text, 64);
     const e = early('scenes/e.json');
     expect(await b.files.loadEarly('scenes/e.json', b.files.prepareEarly(e))).toBeNull();
@@ -125,7 +125,7 @@ describe('loadEarly (the start scene from the worker)', () => {
   for (const c of cases) {
     it(`reports the page's lines and keeps the scene: ${c.name}`, async () => {
       const b = files();
-      b.files.loadText(JSON.stringify(base()), 'first.json');
+      expect(await b.files.loadText(JSON.stringify(base()), 'first.json')).toBeNull();
       const kept = serializeScene(b.store.session!.scene);
       serve(textOf(c), 29);
       expect(await b.files.loadEarly(`scenes/${F}`, b.files.prepareEarly(early(`scenes/${F}`)))).toEqual(c.expect);
@@ -136,7 +136,7 @@ describe('loadEarly (the start scene from the worker)', () => {
 
   it('reports a failed download naming the URL and keeps the scene', async () => {
     const b = files();
-    b.files.loadText(JSON.stringify(base()), 'first.json');
+    expect(await b.files.loadText(JSON.stringify(base()), 'first.json')).toBeNull();
     serve('nope', 10, { status: 404, statusText: 'Not Found' });
     expect(await b.files.loadEarly('scenes/nope.json', b.files.prepareEarly(early('scenes/nope.json')))).toEqual(['scenes/nope.json: could not load (HTTP 404 Not Found)']);
     expect(b.store.source).toBe('first.json');
@@ -159,8 +159,9 @@ describe('loadEarly (the start scene from the worker)', () => {
     const b = files();
     serve(JSON.stringify({ ...base(), name: 'Slow' }), 50);
     const slow = b.files.loadEarly('scenes/slow.json', b.files.prepareEarly(early('scenes/slow.json')));
-    b.files.loadText(JSON.stringify({ ...base(), name: 'Later' }), 'later.json');
+    const later = b.files.loadText(JSON.stringify({ ...base(), name: 'Later' }), 'later.json'); // the latest load from the call on
     expect(await slow).toBeNull();
+    expect(await later).toBeNull();
     expect(b.store.session!.scene.name).toBe('Later');
   });
 });

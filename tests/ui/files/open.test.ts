@@ -50,7 +50,7 @@ describe('sync and worker loads', () => {
     const text = JSON.stringify(base());
     const a = files(false), b = files(true);
     const before = FakeWorker.messages;
-    expect(a.files.loadText(text, 'scenes/good.json')).toBeNull();
+    expect(await a.files.loadText(text, 'scenes/good.json')).toBeNull();
     expect(await b.files.loadTextAsync(text, 'scenes/good.json')).toBeNull();
     expect(FakeWorker.messages).toBe(before + 1);
     expect(b.store.source).toBe('scenes/good.json');
@@ -64,10 +64,10 @@ describe('sync and worker loads', () => {
     it(`report the same lines: ${c.name}`, async () => {
       const text = textOf(c);
       const a = files(false), b = files(true);
-      a.files.loadText(JSON.stringify(base()), 'first.json');
-      b.files.loadText(JSON.stringify(base()), 'first.json');
+      expect(await a.files.loadText(JSON.stringify(base()), 'first.json')).toBeNull();
+      expect(await b.files.loadText(JSON.stringify(base()), 'first.json')).toBeNull();
       const kept = serializeScene(b.store.session!.scene);
-      expect(a.files.loadText(text, F)).toEqual(c.expect);
+      expect(await a.files.loadText(text, F)).toEqual(c.expect);
       expect(await b.files.loadTextAsync(text, F)).toEqual(c.expect);
       expect(b.store.source).toBe('first.json');
       expect(serializeScene(b.store.session!.scene)).toBe(kept);
@@ -82,11 +82,20 @@ describe('sync and worker loads', () => {
     expect(await first).toBeNull();
     expect(await second).toBeNull();
     expect(b.store.session!.scene.name).toBe('Two');
-    // A synchronous load started after an async one wins too.
+    // A main-thread load started after a worker one wins too.
     const late = b.files.loadTextAsync(JSON.stringify(one), 'one.json');
-    b.files.loadText(JSON.stringify(two), 'two.json');
-    await late;
+    const main = b.files.loadText(JSON.stringify(two), 'two.json');
+    expect(await late).toBeNull();
+    expect(await main).toBeNull();
     expect(b.store.session!.scene.name).toBe('Two');
+    // Two main-thread loads: the first, overtaken while the validator's chunk came in, installs nothing.
+    const installed: string[] = [];
+    b.store.changed.subscribe(() => installed.push(b.store.session!.scene.name));
+    const x = b.files.loadText(JSON.stringify(one), 'one.json');
+    const y = b.files.loadText(JSON.stringify({ ...two, name: 'Three' }), 'three.json');
+    expect(await x).toBeNull();
+    expect(await y).toBeNull();
+    expect(installed).toEqual(['Three']);
   });
 
   it('read a Blob (a chosen file) on the worker, and hand the autosave a Blob of the text either way', async () => {
@@ -110,7 +119,7 @@ describe('sync and worker loads', () => {
 
   it('report a Blob that cannot be read as a problem at the root, and keep the scene', async () => {
     const b = files(true);
-    b.files.loadText(JSON.stringify(base()), 'first.json');
+    expect(await b.files.loadText(JSON.stringify(base()), 'first.json')).toBeNull();
     const broken = { size: 10, text: () => Promise.reject(new Error('the file was changed on disk')) } as unknown as Blob;
     expect(await b.files.loadTextAsync(broken, 'gone.json')).toEqual(['gone.json: (root): could not be read (the file was changed on disk)']);
     expect(b.store.source).toBe('first.json');
@@ -144,7 +153,7 @@ describe('URL loads (the body fetched as a Blob, read on the worker)', () => {
     const a = files(false), b = files(true);
     const loads: (string | Blob | undefined)[] = [];
     b.store.changed.subscribe((c) => loads.push(c.text));
-    expect(a.files.loadText(text, 'scenes/s.json')).toBeNull();
+    expect(await a.files.loadText(text, 'scenes/s.json')).toBeNull();
     const done = serve(text, 37);
     try {
       const before = FakeWorker.messages;
@@ -161,7 +170,7 @@ describe('URL loads (the body fetched as a Blob, read on the worker)', () => {
   for (const c of cases) {
     it(`report the same lines: ${c.name}`, async () => {
       const b = files(true);
-      b.files.loadText(JSON.stringify(base()), 'first.json');
+      expect(await b.files.loadText(JSON.stringify(base()), 'first.json')).toBeNull();
       const done = serve(textOf(c), 23);
       try {
         expect(await b.files.loadUrl(`scenes/${F}`)).toEqual(c.expect);
@@ -174,7 +183,7 @@ describe('URL loads (the body fetched as a Blob, read on the worker)', () => {
 
   it('report a download that fails half way as a load failure naming the URL, and keep the scene', async () => {
     const b = files(true);
-    b.files.loadText(JSON.stringify(base()), 'first.json');
+    expect(await b.files.loadText(JSON.stringify(base()), 'first.json')).toBeNull();
     const done = serve(JSON.stringify(base()), 50, 3);
     try {
       expect(await b.files.loadUrl('scenes/cut.json')).toEqual(['scenes/cut.json: could not load (the connection was reset)']);
