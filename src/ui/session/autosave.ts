@@ -153,16 +153,21 @@ export class Autosaver {
     this.baseText = null;
   }
 
-  /** The frame, selection or a pose changed: rewrite the small state record soon. */
+  /**
+   * The frame, selection or a pose changed: rewrite the small state record
+   * soon, quietly (the status stays 'saved': a step or a click is not work to
+   * lose, and flipping the toolbar's indicator to 'Saving…' and back would
+   * restyle and repaint the page twice per click; `unsaved` still says so).
+   */
   viewChanged(): void {
     this.stateDirty = true;
-    this.schedule();
+    this.schedule(true);
   }
 
-  /** Asks for a write within delayMs. */
-  schedule(): void {
+  /** Asks for a write within delayMs; unless `quiet`, a 'saved' status turns 'pending' until it is done. */
+  schedule(quiet = false): void {
     if (this.timer !== null) return;
-    if (this.current.state === 'saved') this.setStatus({ state: 'pending' });
+    if (!quiet && this.current.state === 'saved') this.setStatus({ state: 'pending' });
     this.timer = setTimeout(() => void this.flush(), this.options.delayMs ?? 150);
   }
 

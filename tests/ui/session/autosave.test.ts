@@ -75,6 +75,29 @@ describe('Autosaver', () => {
     expect(records.lastPuts()).toEqual(['edit/2', 'meta', 'scene', 'state']);
   });
 
+  it('a selection or frame change is written quietly: the status stays saved, an edit still shows pending', async () => {
+    const { records, store, saver, statuses } = setup();
+    await vi.advanceTimersByTimeAsync(100);
+    const s = store.session!;
+    const seen = statuses.length;
+    store.select(1);
+    s.engine.setFrame(7);
+    saver.viewChanged();
+    expect(saver.unsaved).toBe(true); // the write is due, though the indicator does not say 'Saving…'
+    expect(saver.status).toEqual({ state: 'saved', revision: 1 });
+    expect(statuses.slice(seen).map((x) => x.state)).toEqual([]);
+    await vi.advanceTimersByTimeAsync(100);
+    expect(records.lastPuts()).toEqual(['meta', 'state']);
+    expect(records.sessions.get('tab-1')!.get('state')).toMatchObject({ frame: 7, selection: 'B' });
+    expect(saver.unsaved).toBe(false);
+    expect(statuses.slice(seen)).toEqual([{ state: 'saved', revision: 2 }]);
+    s.engine.update();
+    store.commit(keyPose(s, 1));
+    expect(statuses.at(-1)).toEqual({ state: 'pending' });
+    await vi.advanceTimersByTimeAsync(100);
+    expect(statuses.at(-1)).toEqual({ state: 'saved', revision: 3 });
+  });
+
   it('coalesces a burst of edits into one write', async () => {
     const { records, store } = setup();
     await vi.advanceTimersByTimeAsync(100);
