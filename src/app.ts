@@ -84,6 +84,8 @@ export class Studio implements ActionHost {
   private keeper: WorkKeeper | null = null;
   private dirty = true;
   private stamp = 0;
+  /** Changes whenever a world may have moved (stamp, engine updates): the panes' itemsVersion, so a selection-only redraw keeps the renderer's pack. */
+  private worlds = 0;
   private shownFrame = Number.NaN;
   private rigVersion = -1;
   private lastTime = 0;
@@ -239,6 +241,7 @@ export class Studio implements ActionHost {
   private sceneChanged(change: SceneChange): void {
     if (change.kind === 'load') this.installed();
     this.stamp++;
+    this.worlds++;
     this.dirty = true;
   }
 
@@ -276,7 +279,10 @@ export class Studio implements ActionHost {
       this.flying = this.fly.apply(now, this.keySink);
       if (this.flying) this.rig.keys(this.keyState, dt);
     }
-    if (e.update().length > 0) this.dirty = true;
+    if (e.update().length > 0) {
+      this.dirty = true;
+      this.worlds++;
+    }
     if (e.frame !== this.shownFrame) this.frameChanged();
     if (this.rig.version !== this.rigVersion) {
       this.rigVersion = this.rig.version;
@@ -291,6 +297,7 @@ export class Studio implements ActionHost {
     const e = this.store.session!.engine;
     this.shownFrame = e.frame;
     this.stamp++;
+    this.worlds++;
     this.dirty = true;
     this.panels.frameChanged(Math.round(e.frame));
     this.keeper?.saver?.viewChanged();
@@ -300,7 +307,7 @@ export class Studio implements ActionHost {
     const s = this.store.session!;
     const sel = this.store.selected;
     const manip = sel >= 0 ? this.tool.describe(s.engine, sel) : null;
-    const frame = this.draw.build(this.width, this.height, this.stamp, this.view.grid, this.rig.matricesFn, manip, this.overlays, sel);
+    const frame = this.draw.build(this.width, this.height, this.stamp, this.view.grid, this.rig.matricesFn, manip, this.overlays, sel, this.worlds);
     this.renderer.render(frame);
     this.dirty = false;
     markDrawn(this.layout.canvas, Math.round(s.engine.frame), this.tool.loaded);

@@ -108,6 +108,12 @@ export interface Pane {
   /** Scene lights; when empty or absent a default three-light rig follows the camera. */
   lights?: readonly Light[];
   items: readonly DrawItem[];
+  /**
+   * Changes whenever an item's world, mesh or colour may have changed (absent:
+   * unknown, always repacked). While it, the items array and the view stay the
+   * same, a redraw re-sends only the items whose `selected` changed.
+   */
+  itemsVersion?: number;
   /** Draws the XZ grid with the X (red) and Z (blue) axis lines. */
   grid?: boolean;
   ghosts?: readonly Ghost[];

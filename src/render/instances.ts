@@ -10,7 +10,10 @@
 // are ordered by uploaded mesh (level of detail included), then right-handed
 // before mirrored (det < 0). With a view, off-screen items are culled.
 // Cost: O(n) per pack (a counting sort); arrays grow geometrically and are
-// reused, so steady-state packing allocates nothing.
+// reused, so steady-state packing allocates nothing. packItems keeps the last
+// pack when nothing but the selection flags changed (same items, catalog,
+// version and view): an O(n) scan of the flags, rewriting only the changed
+// slots, which it lists (`dirty`) so the upload can send just those.
 import type { Mat4Like, Rgb } from './frame';
 import type { MeshCatalog } from './mesh';
 import { growScreenBounds, lodLevel, projectedRadius, sphereVisible, stretchBounds, type ViewCull } from './culling';
@@ -52,9 +55,18 @@ export class InstanceBatch {
   groupMirrored = new Uint8Array(0);
   groupStart = new Int32Array(0);
   groupLength = new Int32Array(0);
+  /** Slots whose selection flag packItems rewrote since the last upload (shading.ts uploadBatch sends them). */
+  readonly dirty: number[] = [];
+  /** The stream that holds this pack as it is (but for `dirty`); null after a full pack until it is uploaded. */
+  sent: object | null = null;
   private keys = new Int32Array(0);
   private order = new Int32Array(0);
   private buckets = new Int32Array(0);
+  /** What the last packItems packed: items, catalog, version, view (viewProj, projX, projY, height). */
+  private lastItems: unknown = null;
+  private lastCatalog: unknown = null;
+  private lastVersion = NaN;
+  private readonly lastView = new Float64Array(19);
 
   /** Makes room for n instances and k group keys, growing geometrically. */
   reserve(n: number, keys: number): void {
@@ -112,9 +124,41 @@ export class InstanceBatch {
       if (key >= 0) this.order[buckets[key]++] = i;
     }
     this.count = buckets[keyCount];
+    this.sent = this.lastItems = null;
     for (let slot = 0; slot < this.count; slot++) {
       const index = this.order[slot];
       writeInstance(this.data, this.ids, slot, items[index], index, alpha);
+    }
+    return this.count;
+  }
+
+  /**
+   * Packs `items` (all, opaque) as pack() does, unless `version` (a number the
+   * caller changes whenever an item's world, mesh or colour may have changed)
+   * and the items, catalog and view are those of the last pack: then only the
+   * selection flags that differ are rewritten and listed in `dirty`.
+   */
+  packItems(items: readonly Instanceable[], catalog: MeshCatalog, view: ViewCull, version = NaN): number {
+    const v = this.lastView, m = view.viewProj;
+    let same = items === this.lastItems && catalog === this.lastCatalog && version === this.lastVersion;
+    for (let i = 0; i < 19; i++) {
+      const x = i < 16 ? m[i] : i < 17 ? view.projX : i < 18 ? view.projY : view.height;
+      if (v[i] !== x) same = false;
+      v[i] = x;
+    }
+    if (!same) {
+      this.pack(items, catalog, view);
+      this.lastItems = items;
+      this.lastCatalog = catalog;
+      this.lastVersion = version;
+      return this.count;
+    }
+    for (let slot = 0; slot < this.count; slot++) {
+      const at = slot * INSTANCE_FLOATS + SLOT.selected, flag = items[this.order[slot]].selected ? 1 : 0;
+      if (this.data[at] !== flag) {
+        this.data[at] = flag;
+        this.dirty.push(slot);
+      }
     }
     return this.count;
   }

@@ -6,9 +6,14 @@
 // framebuffer is bound again when a call returns; GL objects are created
 // lazily, resized only when the size changes, and dropped with the Gpu on
 // context loss (the owner calls `forget`).
+// `draw` paints a frame's panes into it and reads them back (the renderer's
+// renderOffscreen: it loads with this module, out of the first load).
 // Cost: per read one blit and one readPixels of width x height x 4 bytes, plus
 // an O(width x height) row flip in JS; storage about (4 + 4) x samples + 4
 // bytes per pixel while the target lives.
+import type { FrameDesc } from './frame';
+import type { Gpu } from './gpu';
+import { paintPane, type DeviceRect, type PaneScratch } from './painter';
 
 /** The GL objects behind an offscreen target. */
 interface Buffers {
@@ -25,6 +30,31 @@ export class OffscreenTarget {
   height = 0;
   private buffers: Buffers | null = null;
   private row = new Uint8Array(0);
+  private readonly rect: DeviceRect = { x: 0, y: 0, width: 0, height: 0, scissorX: 0, scissorY: 0, scissorWidth: 0, scissorHeight: 0 };
+
+  /**
+   * Draws `frame` into this target at `width` x `height` and returns its
+   * pixels in `out` (RGBA, top row first). Pane viewports are in the target's
+   * pixels (pixel ratio 1); no selection outline (it composites into the canvas).
+   */
+  draw(gl: WebGL2RenderingContext, gpu: Gpu, s: PaneScratch, frame: FrameDesc, width: number, height: number, out: Uint8Array): Uint8Array {
+    const r = this.rect;
+    this.bind(gl, width, height);
+    gl.disable(gl.SCISSOR_TEST);
+    const bg = frame.panes.length > 0 ? frame.panes[0].background : null;
+    gl.clearColor(bg ? bg[0] : 0, bg ? bg[1] : 0, bg ? bg[2] : 0, 1);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    s.drawCalls = s.triangles = s.instances = s.skipped = s.culled = 0;
+    for (const pane of frame.panes) {
+      const v = pane.viewport;
+      r.x = r.scissorX = Math.round(v.x);
+      r.width = r.scissorWidth = Math.round(v.width);
+      r.height = r.scissorHeight = Math.round(v.height);
+      r.y = r.scissorY = height - Math.round(v.y) - r.height;
+      if (r.width > 0 && r.height > 0) paintPane(gl, gpu, s, pane, r, 1, gl.canvas as HTMLCanvasElement, false);
+    }
+    return this.read(gl, out);
+  }
 
   /** Binds the multisampled framebuffer at `width` x `height` (creating or resizing it) for drawing. */
   bind(gl: WebGL2RenderingContext, width: number, height: number): void {

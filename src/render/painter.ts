@@ -5,7 +5,9 @@
 // framebuffer bound) and everything is scissored to the pane. The scratch (PaneScratch) is owned by one Renderer and
 // reused for every pane and frame. Cost: per pane one upload and one draw call
 // per (mesh, handedness) group for items, ghosts, selection and handles, one
-// for the grid and one per polyline / dot set; O(items) CPU packing.
+// for the grid and one per polyline / dot set; O(items) CPU packing, except
+// that a redraw of the same items (same `itemsVersion`) from the same view
+// keeps the items' pack and uploads only the changed selection flags.
 import { mat4 } from 'gl-matrix';
 import type { Pane } from './frame';
 import type { Gpu } from './gpu';
@@ -96,7 +98,7 @@ function drawItems(gl: WebGL2RenderingContext, gpu: Gpu, s: PaneScratch, pane: P
   gl.useProgram(gpu.lit.program);
   setShadingUniforms(gl, gpu.lit, s.viewProj32, s.eye, packLights(s.lights, pane.lights, s.view));
   gl.uniform1i(loc(gpu.lit, 'uMode'), MODE.opaque);
-  s.items.pack(pane.items, gpu.meshes.catalog, s.cull);
+  s.items.packItems(pane.items, gpu.meshes.catalog, s.cull, pane.itemsVersion);
   s.instances += s.items.count;
   s.skipped += s.items.skipped;
   s.culled += s.items.culled;
@@ -194,7 +196,7 @@ export function paintPane(gl: WebGL2RenderingContext, gpu: Gpu, s: PaneScratch, 
  */
 export function pickPane(gl: WebGL2RenderingContext, gpu: Gpu, s: PaneScratch, pane: Pane, px: number, py: number, height: number): number {
   prepareCamera(s, pane, height);
-  if (s.items.pack(pane.items, gpu.meshes.catalog, s.cull) === 0) return -1;
+  if (s.items.packItems(pane.items, gpu.meshes.catalog, s.cull, pane.itemsVersion) === 0) return -1;
   beginPick(gl, gpu.pick);
   gl.useProgram(gpu.ids.program);
   gl.uniformMatrix4fv(loc(gpu.ids, 'uViewProj'), false, s.viewProj32);

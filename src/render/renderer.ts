@@ -198,26 +198,9 @@ export class Renderer {
    * loadOffscreen() has resolved.
    */
   renderOffscreen(frame: FrameDesc, width: number, height: number, out?: Uint8Array): Uint8Array {
-    const gpu = this.gpu, target = this.offscreen;
-    if (!gpu) throw new Error('WebGL context lost: nothing can be drawn until it is restored');
-    if (!target) throw new Error('renderOffscreen before loadOffscreen()');
-    const pixels = out ?? new Uint8Array(width * height * 4);
-    const gl = this.gl, r = this.rect, s = this.scratch;
-    target.bind(gl, width, height);
-    gl.disable(gl.SCISSOR_TEST);
-    const bg = frame.panes.length > 0 ? frame.panes[0].background : null;
-    gl.clearColor(bg ? bg[0] : 0, bg ? bg[1] : 0, bg ? bg[2] : 0, 1);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    s.drawCalls = s.triangles = s.instances = s.skipped = s.culled = 0;
-    for (const pane of frame.panes) {
-      const v = pane.viewport;
-      r.x = r.scissorX = Math.round(v.x);
-      r.width = r.scissorWidth = Math.round(v.width);
-      r.height = r.scissorHeight = Math.round(v.height);
-      r.y = r.scissorY = height - Math.round(v.y) - r.height;
-      if (r.width > 0 && r.height > 0) paintPane(gl, gpu, s, pane, r, 1, this.canvas, false);
-    }
-    return target.read(gl, pixels);
+    if (!this.gpu) throw new Error('WebGL context lost: nothing can be drawn until it is restored');
+    if (!this.offscreen) throw new Error('renderOffscreen before loadOffscreen()');
+    return this.offscreen.draw(this.gl, this.gpu, this.scratch, frame, width, height, out ?? new Uint8Array(width * height * 4));
   }
 
   /** Loads the offscreen target's code (once; exports call it before their first frame). */

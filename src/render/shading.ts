@@ -10,7 +10,7 @@ import type { LightUniforms } from './lights';
 import type { MeshTable } from './geometry';
 import { bindInstances } from './geometry';
 import { uploadStream, type StreamBuffer } from './buffer';
-import { INSTANCE_FLOATS } from './instances';
+import { INSTANCE_FLOATS, SLOT } from './instances';
 import { loc, type Program } from './program';
 
 /** Shading modes of the mesh fragment shader. */
@@ -42,7 +42,7 @@ export interface DrawCounts {
 /** Uploads `batch` into `stream` and draws every group with meshes from `table`, adding to `counts`. */
 export function drawBatch(gl: WebGL2RenderingContext, table: MeshTable, batch: InstanceBatch, stream: StreamBuffer, counts: DrawCounts): void {
   if (batch.count === 0) return;
-  uploadStream(gl, stream, batch.data, batch.count * INSTANCE_FLOATS);
+  uploadBatch(gl, stream, batch);
   for (let g = 0; g < batch.groupCount; g++) {
     const mesh = table.meshes[batch.groupMesh[g]];
     gl.bindVertexArray(mesh.vao);
@@ -54,4 +54,25 @@ export function drawBatch(gl: WebGL2RenderingContext, table: MeshTable, batch: I
   counts.drawCalls += batch.groupCount;
   gl.frontFace(gl.CCW);
   gl.bindVertexArray(null);
+}
+
+/**
+ * Uploads a batch to `stream`: whole, unless the stream holds the batch's
+ * pack as it is (`sent`) but for the selection flags packItems listed as
+ * dirty; then those alone (one float each), or all of it when more than 8.
+ * A stream is filled by one batch only (painter.ts), so `sent` tells.
+ */
+export function uploadBatch(gl: WebGL2RenderingContext, stream: StreamBuffer, batch: InstanceBatch): void {
+  const d = batch.dirty;
+  if (batch.sent !== stream || d.length > 8) {
+    uploadStream(gl, stream, batch.data, batch.count * INSTANCE_FLOATS);
+    batch.sent = stream;
+  } else {
+    gl.bindBuffer(gl.ARRAY_BUFFER, stream.buffer);
+    for (const slot of d) {
+      const at = slot * INSTANCE_FLOATS + SLOT.selected;
+      gl.bufferSubData(gl.ARRAY_BUFFER, 4 * at, batch.data, at, 1);
+    }
+  }
+  d.length = 0;
 }

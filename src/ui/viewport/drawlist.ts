@@ -30,6 +30,7 @@ export interface StudioPane extends Pane {
   grid: boolean;
   /** The pane's interpolation mode override, or null for the live engine (poses included). */
   readonly mode: Mode | null;
+  itemsVersion: number;
 }
 
 /** What an overlay provider is told about the pane it draws into. */
@@ -120,12 +121,14 @@ export class DrawList {
    * `height` CSS pixels, the camera from `camera`, the grid flag, the
    * manipulator (live panes only), mode-override worlds (when `stamp`, a
    * number that changes whenever the frame or the scene does, moved) and the
-   * overlays.
+   * overlays. `worlds` becomes each pane's itemsVersion: a number the caller
+   * changes whenever a world may have moved (with `stamp`, and on any engine
+   * update that moved a node); NaN (the default) has every frame repack.
    */
   build(
     width: number, height: number, stamp: number, grid: boolean,
     camera: (view: Float64Array, proj: Float64Array, aspect: number) => void,
-    manipulator: Manipulator | null, overlays: readonly OverlayProvider[], selected: number,
+    manipulator: Manipulator | null, overlays: readonly OverlayProvider[], selected: number, worlds = NaN,
   ): FrameDesc {
     const panes = this.frame.panes;
     const w = width / panes.length;
@@ -140,6 +143,7 @@ export class DrawList {
       pane.grid = grid;
       pane.manipulator = pane.mode === null ? manipulator : null;
       this.evaluatePane(p, stamp);
+      pane.itemsVersion = worlds;
       pane.ghosts.length = pane.lines.length = pane.dots.length = 0;
     }
     if (overlays.length > 0 && this.scene && this.engine) {
@@ -200,6 +204,7 @@ export class DrawList {
       dots: [],
       manipulator: null,
       mode,
+      itemsVersion: NaN,
     };
   }
 }
