@@ -84,7 +84,7 @@ export class Studio implements ActionHost {
   private keeper: WorkKeeper | null = null;
   private dirty = true;
   private stamp = 0;
-  /** Changes whenever a world may have moved (stamp, engine updates): the panes' itemsVersion, so a selection-only redraw keeps the renderer's pack. */
+  /** Counts the engine's updates that moved a node (whoever ran them): the live pane's itemsVersion, so a redraw that moved nothing (a selection, a key set in place) keeps the renderer's pack. */
   private worlds = 0;
   private shownFrame = Number.NaN;
   private rigVersion = -1;
@@ -241,8 +241,10 @@ export class Studio implements ActionHost {
   private sceneChanged(change: SceneChange): void {
     if (change.kind === 'load') this.installed();
     this.stamp++;
-    this.worlds++;
     this.dirty = true;
+    // No `worlds` bump: an edit moves worlds only through the engine, whose update says so (onChange),
+    // so a key set where the object already is (`n`) moves nothing and its redraw keeps the renderer's
+    // pack; a load brings new draw items (repacked) and a new engine, whose first update moves all.
   }
 
   /** A new scene: everything that depends on the scene's structure. */
@@ -252,6 +254,9 @@ export class Studio implements ActionHost {
     const meshes = buildMeshes(scene);
     this.renderer.setMeshes(meshes);
     this.draw.setScene(scene, engine);
+    // Whoever runs the update (the frame loop, an edit, an undo). The old engine goes with its session;
+    // should anything still update it, its listener only costs a repack.
+    engine.onChange(() => this.worlds++);
     this.rig.setCameras(scene.cameras);
     this.framer.installed(meshes);
     this.shownFrame = Number.NaN;
@@ -279,10 +284,7 @@ export class Studio implements ActionHost {
       this.flying = this.fly.apply(now, this.keySink);
       if (this.flying) this.rig.keys(this.keyState, dt);
     }
-    if (e.update().length > 0) {
-      this.dirty = true;
-      this.worlds++;
-    }
+    if (e.update().length > 0) this.dirty = true;
     if (e.frame !== this.shownFrame) this.frameChanged();
     if (this.rig.version !== this.rigVersion) {
       this.rigVersion = this.rig.version;
@@ -297,7 +299,6 @@ export class Studio implements ActionHost {
     const e = this.store.session!.engine;
     this.shownFrame = e.frame;
     this.stamp++;
-    this.worlds++;
     this.dirty = true;
     this.panels.frameChanged(Math.round(e.frame));
     this.keeper?.saver?.viewChanged();

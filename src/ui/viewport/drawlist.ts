@@ -121,9 +121,10 @@ export class DrawList {
    * `height` CSS pixels, the camera from `camera`, the grid flag, the
    * manipulator (live panes only), mode-override worlds (when `stamp`, a
    * number that changes whenever the frame or the scene does, moved) and the
-   * overlays. `worlds` becomes each pane's itemsVersion: a number the caller
-   * changes whenever a world may have moved (with `stamp`, and on any engine
-   * update that moved a node); NaN (the default) has every frame repack.
+   * overlays. `worlds` becomes the live panes' itemsVersion: a number the
+   * caller changes whenever a live world may have moved (a load, a frame
+   * change, an engine update that moved a node); NaN (the default) has every
+   * frame repack, as mode-override panes always do.
    */
   build(
     width: number, height: number, stamp: number, grid: boolean,
@@ -143,7 +144,7 @@ export class DrawList {
       pane.grid = grid;
       pane.manipulator = pane.mode === null ? manipulator : null;
       this.evaluatePane(p, stamp);
-      pane.itemsVersion = worlds;
+      pane.itemsVersion = pane.mode === null ? worlds : NaN; // a mode pane's worlds follow `stamp`: repacked
       pane.ghosts.length = pane.lines.length = pane.dots.length = 0;
     }
     if (overlays.length > 0 && this.scene && this.engine) {
