@@ -392,6 +392,8 @@ async function studioInteractions(browser: Browser, o: Opened): Promise<Omit<Stu
   if (!far) throw new Error('no outliner row is visible after scrolling');
   const select = await interaction(browser, page, 'click', () => rows.and(page.locator(`[data-name="${far}"]`)).click());
   await page.keyboard.press(']');
+  // The step's redraw (a frame change: every world and the whole pack) lands before `n`'s window, not in it.
+  await page.evaluate('new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)))');
   const key = await interaction(browser, page, 'keydown', () => page.keyboard.press('n'));
   const undo = await interaction(browser, page, 'keydown', () => page.keyboard.press('Control+z'));
   return { key, undo, select, scroll };
