@@ -84,6 +84,8 @@ export class Studio implements ActionHost {
   private keeper: WorkKeeper | null = null;
   private dirty = true;
   private stamp = 0;
+  /** Counts the engine's updates that moved a node (whoever ran them): the live pane's itemsVersion, so a redraw that moved nothing (a selection, a key set in place) keeps the renderer's pack. */
+  private worlds = 0;
   private shownFrame = Number.NaN;
   private rigVersion = -1;
   private lastTime = 0;
@@ -240,6 +242,9 @@ export class Studio implements ActionHost {
     if (change.kind === 'load') this.installed();
     this.stamp++;
     this.dirty = true;
+    // No `worlds` bump: an edit moves worlds only through the engine, whose update says so (onChange),
+    // so a key set where the object already is (`n`) moves nothing and its redraw keeps the renderer's
+    // pack; a load brings new draw items (repacked) and a new engine, whose first update moves all.
   }
 
   /** A new scene: everything that depends on the scene's structure. */
@@ -249,6 +254,9 @@ export class Studio implements ActionHost {
     const meshes = buildMeshes(scene);
     this.renderer.setMeshes(meshes);
     this.draw.setScene(scene, engine);
+    // Whoever runs the update (the frame loop, an edit, an undo). The old engine goes with its session;
+    // should anything still update it, its listener only costs a repack.
+    engine.onChange(() => this.worlds++);
     this.rig.setCameras(scene.cameras);
     this.framer.installed(meshes);
     this.shownFrame = Number.NaN;
@@ -300,7 +308,7 @@ export class Studio implements ActionHost {
     const s = this.store.session!;
     const sel = this.store.selected;
     const manip = sel >= 0 ? this.tool.describe(s.engine, sel) : null;
-    const frame = this.draw.build(this.width, this.height, this.stamp, this.view.grid, this.rig.matricesFn, manip, this.overlays, sel);
+    const frame = this.draw.build(this.width, this.height, this.stamp, this.view.grid, this.rig.matricesFn, manip, this.overlays, sel, this.worlds);
     this.renderer.render(frame);
     this.dirty = false;
     markDrawn(this.layout.canvas, Math.round(s.engine.frame), this.tool.loaded);
