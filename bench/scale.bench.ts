@@ -82,7 +82,8 @@ export function scaleScene(n: number, keys: number): string {
     timeline: { fps: 60, start: 0, end: 10 * (keys - 1), interpolation: 'polar-slerp' },
     materials: [0, 1, 2, 3].map((k) => ({ name: `m${k}`, color: [0.3 + 0.15 * k, 0.5, 0.8 - 0.15 * k], shininess: 32 })),
     objects,
-    cameras: [{ name: 'Top', matrix: [1, 0, 0, 0, 0, 0.6, 0.8, 0, 0, -0.8, 0.6, 0, 0, h, h * 0.75, 1], fovY: 50, near: 0.1, far: 4 * h }],
+    // Above and in front of the grid, looking down at its centre (its -z axis is (0, -0.8, -0.6)), so the crowd fills the view and is drawn.
+    cameras: [{ name: 'Top', matrix: [1, 0, 0, 0, 0, 0.6, -0.8, 0, 0, 0.8, 0.6, 0, 0, h, h * 0.75, 1], fovY: 50, near: 0.1, far: 4 * h }],
   });
 }
 
