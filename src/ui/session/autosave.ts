@@ -166,8 +166,9 @@ export class Autosaver {
 
   /** Asks for a write within delayMs; unless `quiet`, a 'saved' status turns 'pending' until it is done. */
   schedule(quiet = false): void {
-    if (this.timer !== null) return;
+    // The status turns first: an edit that joins a quiet view write already due must still show pending.
     if (!quiet && this.current.state === 'saved') this.setStatus({ state: 'pending' });
+    if (this.timer !== null) return;
     this.timer = setTimeout(() => void this.flush(), this.options.delayMs ?? 150);
   }
 

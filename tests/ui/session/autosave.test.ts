@@ -98,6 +98,22 @@ describe('Autosaver', () => {
     expect(statuses.at(-1)).toEqual({ state: 'saved', revision: 3 });
   });
 
+  it('an edit made while a quiet view write is due shows pending until both are stored', async () => {
+    const { records, store, saver, statuses } = setup();
+    await vi.advanceTimersByTimeAsync(100);
+    const s = store.session!;
+    s.engine.setFrame(7);
+    saver.viewChanged();
+    await vi.advanceTimersByTimeAsync(50); // the quiet write is due, not yet run
+    s.engine.update();
+    store.commit(keyPose(s, 1));
+    expect(saver.status).toEqual({ state: 'pending' });
+    await vi.advanceTimersByTimeAsync(100);
+    expect(records.lastPuts()).toEqual(['edit/1', 'meta', 'object/1', 'state']);
+    expect(records.sessions.get('tab-1')!.get('state')).toMatchObject({ frame: 7 });
+    expect(statuses.at(-1)).toEqual({ state: 'saved', revision: 2 });
+  });
+
   it('coalesces a burst of edits into one write', async () => {
     const { records, store } = setup();
     await vi.advanceTimersByTimeAsync(100);
