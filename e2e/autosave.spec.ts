@@ -95,6 +95,7 @@ for (const [objects, keys, mb] of [[400, 130, 7], [400, 1100, 60]] as const) {
 
 test('after a reload the undo history, an unkeyed pose and the mode come back', async ({ page }) => {
   await openScene(page, testScene({ name: 'History' }), 'history.json');
+  await autosaved(page); // the open's write is stored before the page goes
   await page.goto('/'); // the tab's session now holds the scene; a plain load restores it
   await waitReady(page);
   await expect(page.getByTestId('scene-name')).toHaveText('History');

@@ -44,6 +44,7 @@ export class IdbAutosaveStore implements AutosaveStore {
       for (const key of batch.deletes) records.delete([session, key]);
       for (const [key, value] of batch.puts) records.put(value, [session, key]);
       tx.objectStore(SESSIONS).put(batch.meta, session);
+      tx.commit?.(); // sent now, not after the requests settle: a write started as the page goes away still lands
     } catch (err) {
       tx.abort();
       await done.catch(() => undefined);
