@@ -179,6 +179,8 @@ export class Studio implements ActionHost {
     if (!this.store.session) errors.push(...(await this.files.loadUrl(DEFAULT_SCENE)) ?? []);
     if (errors.length > 0) this.errors.show(errors);
     requestAnimationFrame(this.tickFn);
+    // After the first frame has sized the canvas: the first selection's drawing code, run at idle.
+    requestAnimationFrame(() => ((globalThis as { requestIdleCallback?: (f: () => void) => void }).requestIdleCallback ?? setTimeout)(() => this.renderer.warm()));
   }
 
   /** The dope sheet's selected keys (object index -> frames), or null: what the graph editor's presets apply to. */

@@ -102,3 +102,21 @@ export function packManipulator(
   if (!(s > 0) || !Number.isFinite(s)) return 0;
   return batch.pack(manipulatorParts(m, s), catalog, null);
 }
+
+/** warmManipulator's stand-in: a manipulator 5 units in front of an identity view, seen by a 60-degree-ish projection. */
+const WARM_ORIGIN = [0, 0, -5];
+const WARM_BASIS = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+const WARM_VIEW = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+const WARM_PROJ = [1, 0, 0, 0, 0, 1.7, 0, 0, 0, 0, -1, -1, 0, 0, -0.2, 0];
+
+/**
+ * Packs a stand-in manipulator of every kind into `batch` (then empties it),
+ * so the packing code has run before the first selection shows a real one.
+ */
+export function warmManipulator(batch: InstanceBatch, catalog: MeshCatalog): void {
+  for (const kind of ['translate', 'rotate', 'scale'] as const) {
+    for (let r = 0; r < 4; r++) packManipulator(batch, { kind, origin: WARM_ORIGIN, basis: WARM_BASIS, size: 100, hovered: r - 1 }, WARM_VIEW, WARM_PROJ, 600, catalog);
+  }
+  batch.count = batch.groupCount = 0;
+}
+

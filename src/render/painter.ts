@@ -18,7 +18,7 @@ import { GRID, gridFade } from './grid';
 import { drawBatch, MODE, setShadingUniforms } from './shading';
 import { beginMask, compositeOutline, OUTLINE_RADIUS, resizeOutlineTarget } from './outline';
 import { beginPick, endPick, pickMatrix } from './picking';
-import { packManipulator } from './manipulator';
+import { packManipulator, warmManipulator } from './manipulator';
 import { createViewCull, setViewCull } from './culling';
 import { loc } from './program';
 
@@ -204,3 +204,14 @@ export function pickPane(gl: WebGL2RenderingContext, gpu: Gpu, s: PaneScratch, p
   drawBatch(gl, gpu.meshes, s.items, gpu.itemStream, s.pickCounts);
   return endPick(gl);
 }
+
+/**
+ * What a first selection would otherwise do cold, done ahead: the manipulator's
+ * packing run on stand-ins and the outline mask given the canvas's drawing-buffer
+ * size. Draws nothing; leaves no binding changed.
+ */
+export function warmPane(gl: WebGL2RenderingContext, gpu: Gpu, s: PaneScratch, canvas: HTMLCanvasElement): void {
+  warmManipulator(s.handles, gpu.handles.catalog);
+  resizeOutlineTarget(gl, gpu.mask, canvas.width, canvas.height);
+}
+

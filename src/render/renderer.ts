@@ -13,7 +13,7 @@ import type { MeshData } from './mesh';
 import { createGpu, deleteGpu, prepareGpu, replaceMeshes, type Gpu } from './gpu';
 import { handleMeshes } from './manipulator';
 import { builtinMeshes } from './primitives';
-import { paintPane, PaneScratch, pickPane, type DeviceRect } from './painter';
+import { paintPane, PaneScratch, pickPane, warmPane, type DeviceRect } from './painter';
 import type { OffscreenTarget } from './offscreen';
 import { forgetPrepared } from './program';
 
@@ -234,6 +234,16 @@ export class Renderer {
     const height = Math.max(1, Math.round(p.viewport.height * this.pixelRatio()));
     const item = pickPane(this.gl, this.gpu, this.scratch, p, x - p.viewport.x, y - p.viewport.y, height);
     return { pane, item };
+  }
+
+  /**
+   * Runs ahead, at the caller's idle time, what the first selection's frame
+   * would run for the first time (painter.ts warmPane): the manipulator's
+   * packing and the outline mask at the drawing buffer's size. Draws nothing
+   * and reads no layout; a no-op while the context is lost.
+   */
+  warm(): void {
+    if (this.gpu) warmPane(this.gl, this.gpu, this.scratch, this.canvas);
   }
 
   /** Releases the GL resources and listeners. The renderer is unusable afterwards. */

@@ -42,7 +42,7 @@ export class AutosaveView {
     if (status?.state === 'failed') {
       this.warningText.textContent = `Autosave failed: ${status.message}. Your latest changes are only in this tab; save the scene file to keep them (the studio keeps retrying).`;
       this.warning.hidden = this.covered;
-    } else if (status?.state === 'saved') this.warning.hidden = true;
+    } else if (status?.state === 'saved' && !this.warning.hidden) this.warning.hidden = true; // no write (no restyle) when already hidden
   }
 
   /** A file save succeeded: the work is safe, so the warning may go. */
