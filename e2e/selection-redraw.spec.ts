@@ -65,3 +65,26 @@ test('a pick after selection changes finds the object under the pointer; moved o
   await other.close();
   expect(picked.equals(direct), 'frame 10 with D picked looks like D selected there at once').toBe(true);
 });
+
+test('an object posed in the inspector (its instance alone re-sent) draws as a fresh page with it keyed there', async ({ page }) => {
+  await openScene(page, SCENE);
+  await selectObject(page, 'B');
+  const tx = page.getByLabel('Translation x');
+  await tx.fill('0.25');
+  await tx.press('Enter');
+  await expect(page.getByTestId('key-state')).toContainText(/unkeyed|pose/i);
+  await page.locator('canvas#viewport').hover({ position: { x: 5, y: 5 } });
+  const posed = await canvasShot(page); // two frames after the pose's redraw was asked for
+
+  // The reference: B keyed at x = 0.25 on frame 0 in the file, drawn by a fresh page's full pack.
+  const keyed = structuredClone(SCENE);
+  const b = (keyed.objects as { matrix: number[]; keyframes: { matrix: number[] }[] }[])[1];
+  b.matrix = b.keyframes[0].matrix = translation(0.25, 0.5, 0);
+  const other = await page.context().browser()!.newPage({ viewport: page.viewportSize() ?? undefined });
+  await openScene(other, keyed);
+  await selectObject(other, 'B');
+  await other.locator('canvas#viewport').hover({ position: { x: 5, y: 5 } });
+  const direct = await canvasShot(other);
+  await other.close();
+  expect(posed.equals(direct), 'B posed at x = 0.25 looks like B keyed there').toBe(true);
+});

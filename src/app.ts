@@ -37,6 +37,7 @@ import { WorkKeeper } from './ui/storage/keeper';
 import { CameraRig } from './ui/viewport/camerarig';
 import { DrawList, type OverlayProvider } from './ui/viewport/drawlist';
 import { markDrawn } from './ui/viewport/drawnstate';
+import { MovedItemsTracker } from './ui/viewport/moveditems';
 import { LazyExportFrames } from './ui/viewport/exportframes';
 import { Framer } from './ui/viewport/framer';
 import { ManipulatorTool } from './ui/viewport/manipulator';
@@ -84,8 +85,8 @@ export class Studio implements ActionHost {
   private keeper: WorkKeeper | null = null;
   private dirty = true;
   private stamp = 0;
-  /** Counts the engine's updates that moved a node (whoever ran them): the live pane's itemsVersion, so a redraw that moved nothing (a selection, a key set in place) keeps the renderer's pack. */
-  private worlds = 0;
+  /** The engine's updates that moved a node (whoever ran them) and which items they moved: the live pane's itemsVersion and movedItems, so a redraw that moved nothing (a selection, a key set in place) keeps the renderer's pack and one that moved an object (a pose, an undo) re-packs that object's items alone. */
+  private readonly moved = new MovedItemsTracker();
   private shownFrame = Number.NaN;
   private rigVersion = -1;
   private lastTime = 0;
@@ -244,7 +245,7 @@ export class Studio implements ActionHost {
     if (change.kind === 'load') this.installed();
     this.stamp++;
     this.dirty = true;
-    // No `worlds` bump: an edit moves worlds only through the engine, whose update says so (onChange),
+    // No version bump here: an edit moves worlds only through the engine, whose update says so (onChange),
     // so a key set where the object already is (`n`) moves nothing and its redraw keeps the renderer's
     // pack; a load brings new draw items (repacked) and a new engine, whose first update moves all.
   }
@@ -258,7 +259,8 @@ export class Studio implements ActionHost {
     this.draw.setScene(scene, engine);
     // Whoever runs the update (the frame loop, an edit, an undo). The old engine goes with its session;
     // should anything still update it, its listener only costs a repack.
-    engine.onChange(() => this.worlds++);
+    const itemOf = this.draw.itemOf;
+    engine.onChange((nodes) => this.moved.nodesMoved(nodes, itemOf));
     this.rig.setCameras(scene.cameras);
     this.framer.installed(meshes);
     this.shownFrame = Number.NaN;
@@ -310,8 +312,9 @@ export class Studio implements ActionHost {
     const s = this.store.session!;
     const sel = this.store.selected;
     const manip = sel >= 0 ? this.tool.describe(s.engine, sel) : null;
-    const frame = this.draw.build(this.width, this.height, this.stamp, this.view.grid, this.rig.matricesFn, manip, this.overlays, sel, this.worlds);
+    const frame = this.draw.build(this.width, this.height, this.stamp, this.view.grid, this.rig.matricesFn, manip, this.overlays, sel, this.moved.version, this.moved.moved);
     this.renderer.render(frame);
+    this.moved.drawn();
     this.dirty = false;
     markDrawn(this.layout.canvas, Math.round(s.engine.frame), this.tool.loaded);
   }

@@ -114,12 +114,28 @@ export interface Pane {
    * same, a redraw re-sends only the items whose `selected` changed.
    */
   itemsVersion?: number;
+  /**
+   * The items whose world may have changed between itemsVersion `since` and
+   * `itemsVersion` (absent or null: unknown). When the last pack was at
+   * `since` (same items and view), only these are re-packed and re-sent,
+   * unless one of them changes its draw group (mesh level, handedness) or
+   * goes into or out of view: then everything is.
+   */
+  movedItems?: MovedItems | null;
   /** Draws the XZ grid with the X (red) and Z (blue) axis lines. */
   grid?: boolean;
   ghosts?: readonly Ghost[];
   lines?: readonly Polyline[];
   dots?: readonly Dots[];
   manipulator?: Manipulator | null;
+}
+
+/** What moved between two items versions (Pane.movedItems). */
+export interface MovedItems {
+  since: number;
+  /** Item indices (items[0..count)); repeats are harmless. */
+  items: ArrayLike<number>;
+  count: number;
 }
 
 /** Everything one frame draws, pane by pane in order. */

@@ -13,8 +13,12 @@
 // reused, so steady-state packing allocates nothing. packItems keeps the last
 // pack when nothing but the selection flags changed (same items, catalog,
 // version and view): an O(n) scan of the flags, rewriting only the changed
-// slots, which it lists (`dirty`) so the upload can send just those.
-import type { Mat4Like, Rgb } from './frame';
+// slots, which it lists (`dirty`) so the upload can send just those. Given
+// the items that moved since the last pack's version (Pane.movedItems), it
+// rewrites just their slots (`rewritten`) as long as each stays in its draw
+// group (mesh level and handedness) and in or out of view as it was;
+// otherwise it packs anew. Either way the data is what a fresh pack gives.
+import type { Mat4Like, MovedItems, Rgb } from './frame';
 import type { MeshCatalog } from './mesh';
 import { growScreenBounds, lodLevel, projectedRadius, sphereVisible, stretchBounds, type ViewCull } from './culling';
 
@@ -57,10 +61,14 @@ export class InstanceBatch {
   groupLength = new Int32Array(0);
   /** Slots whose selection flag packItems rewrote since the last upload (shading.ts uploadBatch sends them). */
   readonly dirty: number[] = [];
+  /** Slots packItems rewrote whole (a moved item) since the last upload (shading.ts uploadBatch sends them). */
+  readonly rewritten: number[] = [];
   /** The stream that holds this pack as it is (but for `dirty`); null after a full pack until it is uploaded. */
   sent: object | null = null;
   private keys = new Int32Array(0);
   private order = new Int32Array(0);
+  /** Item index -> its slot in the last pack (-1: left out), for the items of the last pack. */
+  private slotOf = new Int32Array(0);
   private buckets = new Int32Array(0);
   /** What the last packItems packed: items, catalog, version, view (viewProj, projX, projY, height). */
   private lastItems: unknown = null;
@@ -76,6 +84,7 @@ export class InstanceBatch {
       this.ids = new Uint32Array(this.data.buffer);
       this.keys = new Int32Array(cap);
       this.order = new Int32Array(cap);
+      this.slotOf = new Int32Array(cap);
     }
     if (this.buckets.length < keys + 1) {
       const cap = Math.max(keys + 1, this.buckets.length * 2);
@@ -121,10 +130,14 @@ export class InstanceBatch {
     }
     for (let i = 0; i < items.length; i++) {
       const key = this.keys[i];
-      if (key >= 0) this.order[buckets[key]++] = i;
+      if (key >= 0) {
+        this.slotOf[i] = buckets[key];
+        this.order[buckets[key]++] = i;
+      } else this.slotOf[i] = -1;
     }
     this.count = buckets[keyCount];
     this.sent = this.lastItems = null;
+    this.dirty.length = this.rewritten.length = 0;
     for (let slot = 0; slot < this.count; slot++) {
       const index = this.order[slot];
       writeInstance(this.data, this.ids, slot, items[index], index, alpha);
@@ -136,15 +149,22 @@ export class InstanceBatch {
    * Packs `items` (all, opaque) as pack() does, unless `version` (a number the
    * caller changes whenever an item's world, mesh or colour may have changed)
    * and the items, catalog and view are those of the last pack: then only the
-   * selection flags that differ are rewritten and listed in `dirty`.
+   * selection flags that differ are rewritten and listed in `dirty`. With
+   * `moved` (the items that moved since version moved.since) and a last pack
+   * at that version, only the moved items are rewritten (listed in
+   * `rewritten`) when none changes its group or visibility.
    */
-  packItems(items: readonly Instanceable[], catalog: MeshCatalog, view: ViewCull, version = NaN): number {
+  packItems(items: readonly Instanceable[], catalog: MeshCatalog, view: ViewCull, version = NaN, moved: MovedItems | null = null): number {
     const v = this.lastView, m = view.viewProj;
-    let same = items === this.lastItems && catalog === this.lastCatalog && version === this.lastVersion;
+    let same = items === this.lastItems && catalog === this.lastCatalog;
     for (let i = 0; i < 19; i++) {
       const x = i < 16 ? m[i] : i < 17 ? view.projX : i < 18 ? view.projY : view.height;
       if (v[i] !== x) same = false;
       v[i] = x;
+    }
+    if (same && version !== this.lastVersion) {
+      same = moved !== null && moved.since === this.lastVersion && this.repackMoved(items, catalog, view, moved);
+      if (same) this.lastVersion = version;
     }
     if (!same) {
       this.pack(items, catalog, view);
@@ -161,6 +181,29 @@ export class InstanceBatch {
       }
     }
     return this.count;
+  }
+
+  /**
+   * Rewrites the slots of the moved items in place, when each keeps the group
+   * key (hence slot) it had; false, having written nothing, when one does not.
+   */
+  private repackMoved(items: readonly Instanceable[], catalog: MeshCatalog, view: ViewCull, moved: MovedItems): boolean {
+    const skipped = this.skipped, culled = this.culled;
+    let kept = true;
+    for (let k = 0; k < moved.count && kept; k++) {
+      const i = moved.items[k];
+      kept = i >= 0 && i < items.length && this.keyOf(items[i], catalog, view, 'all') === this.keys[i];
+    }
+    this.skipped = skipped; // an item that stays out stays counted once
+    this.culled = culled;
+    if (!kept) return false;
+    for (let k = 0; k < moved.count; k++) {
+      const i = moved.items[k], slot = this.slotOf[i];
+      if (slot < 0) continue;
+      writeInstance(this.data, this.ids, slot, items[i], i, 1);
+      this.rewritten.push(slot);
+    }
+    return true;
   }
 
   /** The group key of an item (2 x uploaded mesh index + mirrored), or -1 to leave it out. */

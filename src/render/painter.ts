@@ -98,7 +98,7 @@ function drawItems(gl: WebGL2RenderingContext, gpu: Gpu, s: PaneScratch, pane: P
   gl.useProgram(gpu.lit.program);
   setShadingUniforms(gl, gpu.lit, s.viewProj32, s.eye, packLights(s.lights, pane.lights, s.view));
   gl.uniform1i(loc(gpu.lit, 'uMode'), MODE.opaque);
-  s.items.packItems(pane.items, gpu.meshes.catalog, s.cull, pane.itemsVersion);
+  s.items.packItems(pane.items, gpu.meshes.catalog, s.cull, pane.itemsVersion, pane.movedItems ?? null);
   s.instances += s.items.count;
   s.skipped += s.items.skipped;
   s.culled += s.items.culled;
@@ -196,7 +196,7 @@ export function paintPane(gl: WebGL2RenderingContext, gpu: Gpu, s: PaneScratch, 
  */
 export function pickPane(gl: WebGL2RenderingContext, gpu: Gpu, s: PaneScratch, pane: Pane, px: number, py: number, height: number): number {
   prepareCamera(s, pane, height);
-  if (s.items.packItems(pane.items, gpu.meshes.catalog, s.cull, pane.itemsVersion) === 0) return -1;
+  if (s.items.packItems(pane.items, gpu.meshes.catalog, s.cull, pane.itemsVersion, pane.movedItems ?? null) === 0) return -1;
   beginPick(gl, gpu.pick);
   gl.useProgram(gpu.ids.program);
   gl.uniformMatrix4fv(loc(gpu.ids, 'uViewProj'), false, s.viewProj32);

@@ -59,12 +59,13 @@ export function drawBatch(gl: WebGL2RenderingContext, table: MeshTable, batch: I
 /**
  * Uploads a batch to `stream`: whole, unless the stream holds the batch's
  * pack as it is (`sent`) but for the selection flags packItems listed as
- * dirty; then those alone (one float each), or all of it when more than 8.
+ * dirty and the instances it rewrote; then those alone (one float, or one
+ * instance, each), or all of it when more than 8.
  * A stream is filled by one batch only (painter.ts), so `sent` tells.
  */
 export function uploadBatch(gl: WebGL2RenderingContext, stream: StreamBuffer, batch: InstanceBatch): void {
-  const d = batch.dirty;
-  if (batch.sent !== stream || d.length > 8) {
+  const d = batch.dirty, r = batch.rewritten;
+  if (batch.sent !== stream || d.length + r.length > 8) {
     uploadStream(gl, stream, batch.data, batch.count * INSTANCE_FLOATS);
     batch.sent = stream;
   } else {
@@ -73,6 +74,7 @@ export function uploadBatch(gl: WebGL2RenderingContext, stream: StreamBuffer, ba
       const at = slot * INSTANCE_FLOATS + SLOT.selected;
       gl.bufferSubData(gl.ARRAY_BUFFER, 4 * at, batch.data, at, 1);
     }
+    for (const slot of r) gl.bufferSubData(gl.ARRAY_BUFFER, 4 * slot * INSTANCE_FLOATS, batch.data, slot * INSTANCE_FLOATS, INSTANCE_FLOATS);
   }
-  d.length = 0;
+  d.length = r.length = 0;
 }

@@ -137,3 +137,61 @@ describe('a selection-only redraw', () => {
     expect(Array.from(store.get(stream.buffer)!.subarray(0, 30 * INSTANCE_FLOATS))).toEqual(Array.from(fullPack(list, cull)));
   });
 });
+
+describe('a redraw after some items moved (Pane.movedItems)', () => {
+  /** The moved list for items `which` since version `since`. */
+  const moved = (since: number, ...which: number[]) => ({ since, items: which, count: which.length });
+
+  it('re-sends just the moved instances, and the GPU then holds what a full pack would', () => {
+    const { gl, log, store } = fakeGl();
+    const stream = createStreamBuffer(gl);
+    const batch = new InstanceBatch(), list = items(40), cull = view();
+    batch.packItems(list, catalog, cull, 1);
+    drawBatch(gl, table, batch, stream, counts());
+    log.length = 0;
+    (list[5].world as Float64Array)[13] = 0.25; // up a little: still in view, same group
+    (list[22].world as Float64Array)[12] += 0.05;
+    list[9].selected = true;
+    batch.packItems(list, catalog, cull, 2, moved(1, 5, 22));
+    drawBatch(gl, table, batch, stream, counts());
+    const uploads = log.filter((l) => l.startsWith('buffer'));
+    expect(uploads.filter((l) => l.endsWith(` ${INSTANCE_FLOATS}`))).toHaveLength(2); // two whole instances
+    expect(uploads.filter((l) => l.endsWith(' 1'))).toHaveLength(1); // and one selection flag
+    expect(uploads).toHaveLength(3);
+    expect(Array.from(store.get(stream.buffer)!.subarray(0, 40 * INSTANCE_FLOATS))).toEqual(Array.from(fullPack(list, cull)));
+  });
+
+  it('packs anew when a moved item leaves the view or turns mirrored, when the list is from another version, or unknown', () => {
+    const { gl, log, store } = fakeGl();
+    const stream = createStreamBuffer(gl);
+    const batch = new InstanceBatch(), list = items(12), cull = view();
+    const whole = () => log.filter((l) => l.startsWith('bufferSubData 0 ')).length;
+    const draw = (version: number, m: ReturnType<typeof moved> | null) => {
+      batch.packItems(list, catalog, cull, version, m);
+      drawBatch(gl, table, batch, stream, counts());
+      expect(Array.from(store.get(stream.buffer)!.subarray(0, batch.count * INSTANCE_FLOATS))).toEqual(Array.from(fullPack(list, cull)));
+    };
+    draw(1, null);
+    expect(whole()).toBe(1);
+    (list[4].world as Float64Array)[14] = 50; // behind the camera: culled
+    draw(2, moved(1, 4));
+    expect(batch.count).toBe(11);
+    expect(whole()).toBe(2);
+    (list[4].world as Float64Array)[14] = -10; // back in view
+    draw(3, moved(2, 4));
+    expect(batch.count).toBe(12);
+    expect(whole()).toBe(3);
+    (list[6].world as Float64Array)[0] = -1; // mirrored: another group
+    draw(4, moved(3, 6));
+    expect(whole()).toBe(4);
+    (list[7].world as Float64Array)[13] = 0.1;
+    draw(5, moved(3, 7)); // listed since version 3, but the last pack is at 4
+    expect(whole()).toBe(5);
+    (list[7].world as Float64Array)[13] = 0.2;
+    draw(6, null); // moved, which is not known
+    expect(whole()).toBe(6);
+    (list[8].world as Float64Array)[13] = 0.2;
+    draw(7, moved(6, 8)); // and now just the one
+    expect(whole()).toBe(6);
+  });
+});

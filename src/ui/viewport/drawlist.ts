@@ -12,7 +12,7 @@
 // when the frame or the scene changed.
 import type { Engine, Mode } from '../../anim';
 import type { Scene } from '../../scene';
-import type { DrawItem, Dots, FrameDesc, Ghost, Light, Manipulator, Pane, Polyline, Rect } from '../../render/frame';
+import type { DrawItem, Dots, FrameDesc, Ghost, Light, Manipulator, MovedItems, Pane, Polyline, Rect } from '../../render/frame';
 
 /** The material for objects without one. */
 export const DEFAULT_MATERIAL = { color: [0.72, 0.72, 0.75] as const, shininess: 32 };
@@ -58,6 +58,8 @@ export class DrawList {
   readonly frame: { panes: StudioPane[] } = { panes: [] };
   /** Object index of draw item k. */
   objectOf: number[] = [];
+  /** Draw item of object i (-1: none, a group): objectOf's inverse. */
+  itemOf = new Int32Array(0);
   /** The draw item setSelected last marked, or -1. */
   private marked = -1;
   private scene: Scene | null = null;
@@ -76,8 +78,9 @@ export class DrawList {
     this.lights = scene.lights.map((l) => ({ position: l.position, color: l.color, intensity: l.intensity }));
     this.objectOf = [];
     this.marked = -1;
+    this.itemOf = new Int32Array(scene.objects.length).fill(-1);
     scene.objects.forEach((o, i) => {
-      if (o.mesh !== null) this.objectOf.push(i);
+      if (o.mesh !== null) this.itemOf[i] = this.objectOf.push(i) - 1;
     });
     this.layout(this.modes);
   }
@@ -124,12 +127,13 @@ export class DrawList {
    * overlays. `worlds` becomes the live panes' itemsVersion: a number the
    * caller changes whenever a live world may have moved (a load, a frame
    * change, an engine update that moved a node); NaN (the default) has every
-   * frame repack, as mode-override panes always do.
+   * frame repack, as mode-override panes always do. `moved`: the live items
+   * that moved since an earlier `worlds` (Pane.movedItems), or null.
    */
   build(
     width: number, height: number, stamp: number, grid: boolean,
     camera: (view: Float64Array, proj: Float64Array, aspect: number) => void,
-    manipulator: Manipulator | null, overlays: readonly OverlayProvider[], selected: number, worlds = NaN,
+    manipulator: Manipulator | null, overlays: readonly OverlayProvider[], selected: number, worlds = NaN, moved: MovedItems | null = null,
   ): FrameDesc {
     const panes = this.frame.panes;
     const w = width / panes.length;
@@ -145,6 +149,7 @@ export class DrawList {
       pane.manipulator = pane.mode === null ? manipulator : null;
       this.evaluatePane(p, stamp);
       pane.itemsVersion = pane.mode === null ? worlds : NaN; // a mode pane's worlds follow `stamp`: repacked
+      pane.movedItems = pane.mode === null ? moved : null;
       pane.ghosts.length = pane.lines.length = pane.dots.length = 0;
     }
     if (overlays.length > 0 && this.scene && this.engine) {
