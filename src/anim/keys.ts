@@ -7,6 +7,9 @@
 // the offsets below, the fields polar-slerp reads first. A segment's two keys
 // are adjacent in memory, so playback touches a few cache lines per object
 // rather than a dozen small arrays scattered over the heap.
+// packKeys with `tangents` false leaves the Catmull-Rom and squad fields
+// (DT, DS, QIN, QOUT, the squad arc) for fillTangents, which writes them
+// exactly as a full packing would.
 // Invariants after packKeys: q[k]·q[k-1] >= 0; tangents are per frame, the
 // math core's time-aware ones (catmullRomTangent, squadControlPoints): for
 // evenly spaced keys the handout's (P[i+1] - P[i-1]) / 2 per segment and
@@ -66,7 +69,7 @@ export function packMemo(): PackMemo {
  * frames-only edits (dope-sheet drags) costs about a copy of the keys and
  * gives exactly the numbers of a fresh packing.
  */
-export function packKeys(out: Float64Array, frames: readonly number[], matrices: readonly Float64Array[], memo?: PackMemo): Float64Array {
+export function packKeys(out: Float64Array, frames: readonly number[], matrices: readonly Float64Array[], memo?: PackMemo, tangents = true): Float64Array {
   const n = frames.length;
   const old = memo ? rememberPacking(out, memo) : 0;
   const data = out.length === n * STRIDE ? out : new Float64Array(n * STRIDE);
@@ -86,6 +89,15 @@ export function packKeys(out: Float64Array, frames: readonly number[], matrices:
     }
     const neg = k > 0 && align(data, k * STRIDE + Q);
     if (flipped) flipped[k] = neg ? 1 : 0;
+  }
+  if (!tangents) {
+    // Decompositions and slerp arcs only: fillTangents adds the rest when a mode first needs it.
+    for (let k = 0; k + 1 < n; k++) packSlerpArc(data, k);
+    if (memo) {
+      memo.flips = flipped!;
+      memo.frames = new Float64Array(frames);
+    }
+    return data;
   }
   for (let k = 0; k < n; k++) {
     if (n === 1) {
@@ -141,9 +153,35 @@ export function packTangents(data: Float64Array, frames: ArrayLike<number>, k: n
 
 /** Writes the slerp and squad arcs (ARC) of the segment leaving key k (k + 1 < keys). */
 export function packArc(data: Float64Array, k: number): void {
+  packSlerpArc(data, k);
+  packSquadArc(data, k);
+}
+
+/** The slerp arc (ARC, ARC + 1) of the segment leaving key k: what polar-slerp reads. */
+function packSlerpArc(data: Float64Array, k: number): void {
   const b = k * STRIDE;
   arc(data, b + ARC, get(p4, data, b + Q, 4), get(q4, data, b + STRIDE + Q, 4));
+}
+
+/** The squad arc (ARC + 2, ARC + 3) of the segment leaving key k, from its squad points. */
+function packSquadArc(data: Float64Array, k: number): void {
+  const b = k * STRIDE;
   arc(data, b + ARC + 2, get(p4, data, b + QOUT, 4), get(q4, data, b + STRIDE + QIN, 4));
+}
+
+/**
+ * Completes a packing made with `tangents` false: every key's Catmull-Rom
+ * tangents and squad points, and every segment's squad arc, exactly as
+ * packKeys would have written them (the same functions on the same numbers).
+ * Only catmull-rom reads these fields, so a big file's keys are packed
+ * without them (scene/packscene.ts) and a timeline fills them in once, when
+ * first evaluated in that mode (timeline.ts ensureTangents).
+ */
+export function fillTangents(data: Float64Array, frames: ArrayLike<number>): void {
+  const n = frames.length;
+  if (n === 1) packSingle(data);
+  else for (let k = 0; k < n; k++) packTangents(data, frames, k, n);
+  for (let k = 0; k + 1 < n; k++) packSquadArc(data, k);
 }
 
 // Scratch vectors: packKeys copies fields in and out of them instead of

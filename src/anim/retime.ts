@@ -36,6 +36,7 @@ interface TimelineState {
   easeCurves: Float64Array[];
   anyEase: boolean;
   stale: boolean;
+  tangents: boolean;
   prepare(): void;
   edited(): void;
 }
@@ -74,6 +75,7 @@ export interface RetimeWork {
  * Timeline.adopt that is one polar decomposition per key, once). O(keys) copy.
  */
 export function retimeBase(t: Timeline): RetimeBase {
+  t.ensureTangents(); // the base's tangents and squad points are copied into every retimed packing
   const p = state(t);
   if (p.stale || p.memo.flips.length !== p.keyFrames.length) p.prepare();
   const n = p.keyFrames.length;
@@ -124,6 +126,7 @@ export function retime(t: Timeline, base: RetimeBase, order: ArrayLike<number>, 
   }
   s.edited();
   s.stale = false;
+  s.tangents = true;
 }
 
 /**

@@ -18,7 +18,7 @@
 // O(log n) after a seek, then, for an eased key, the bezier solve (a few
 // Newton steps), then one small kernel per mode; no allocation.
 import type { Mode } from './mode';
-import { M, STRIDE, packKeys, packMemo } from './keys';
+import { M, STRIDE, fillTangents, packKeys, packMemo } from './keys';
 import { type Segment, runKernel } from './kernels';
 import { type Ease, HOLD_CURVE, LINEAR_CURVE, packEases, toEase } from './ease';
 import { bezierEaseAt } from '../math';
@@ -66,7 +66,7 @@ export class Timeline {
    */
   heldKey = 0;
   // anim/retime.ts reads and writes keyFrames, matrices, eases, data, memo,
-  // easeCurves, anyEase, stale, prepare() and edited() by name (its TimelineState).
+  // easeCurves, anyEase, stale, tangents, prepare() and edited() by name (its TimelineState).
   private keyFrames: number[] = [];
   private matrices: Float64Array[] = [];
   private eases: Ease[] = [];
@@ -82,6 +82,8 @@ export class Timeline {
   private stale = true;
   /** Whether any key has an ease other than linear (set when packing). */
   private anyEase = false;
+  /** Whether `data` holds the Catmull-Rom and squad fields (an adopted packing may leave them: keys.ts fillTangents). */
+  private tangents = true;
 
   /**
    * Builds a timeline from at least one key (as replaceKeys: a repeated frame
@@ -100,9 +102,11 @@ export class Timeline {
    * packedFlips(). Adopts the arrays as they are (no copy, no
    * decomposition); evaluation is bit-identical to a timeline built from the
    * keys, and so is every later edit's packing, which (with the flips)
-   * re-decomposes only the keys whose matrices it changed.
+   * re-decomposes only the keys whose matrices it changed. `tangents`
+   * false: `data` was packed without the Catmull-Rom and squad fields
+   * (packKeys' `tangents`), filled in when first needed.
    */
-  static adopt(frames: number[], matrices: Float64Array[], eases: Ease[], data: Float64Array, flips?: Uint8Array): Timeline {
+  static adopt(frames: number[], matrices: Float64Array[], eases: Ease[], data: Float64Array, flips?: Uint8Array, tangents = true): Timeline {
     const t = new Timeline([{ frame: frames[0], matrix: matrices[0] }]); // same shape as every timeline; packs nothing
     t.keyFrames = frames;
     t.matrices = matrices;
@@ -116,12 +120,22 @@ export class Timeline {
     if (t.anyEase) t.easeCurves = packEases(t.easeCurves, eases);
     t.curveKey = -1;
     t.stale = false;
+    t.tangents = tangents;
     return t;
+  }
+
+  /** Fills in the Catmull-Rom and squad fields of an adopted packing that left them out (catmull-rom reads them). */
+  ensureTangents(): void {
+    if (this.tangents) return;
+    if (this.stale) return this.prepare(); // a repack writes every field
+    fillTangents(this.data, this.keyFrames);
+    this.tangents = true;
   }
 
   /** The packed key data (keys.ts layout, STRIDE numbers per key), packing first if needed; do not write. */
   packedData(): Float64Array {
     if (this.stale) this.prepare();
+    this.ensureTangents();
     return this.data;
   }
 
@@ -302,6 +316,7 @@ export class Timeline {
         over = !(seg.t >= 0 && seg.t <= 1);
       }
     }
+    if (!this.tangents && mode === 'catmull-rom') this.ensureTangents();
     run(out, this.data, seg, mode, over);
     this.heldKey = -1;
     return out;
@@ -378,6 +393,13 @@ export class Timeline {
   }
 
   private prepare(): void {
+    // A packing without tangents is completed first: the repack reuses the old one's fields (the memo).
+    // (it does so only when the memo describes it: its frames, one per packed key; else the repack is fresh).
+    if (!this.tangents) {
+      const old = this.memo.frames;
+      if (old.length > 0 && old.length * STRIDE === this.data.length && this.memo.flips.length === old.length) fillTangents(this.data, old);
+      this.tangents = true;
+    }
     this.data = packKeys(this.data, this.keyFrames, this.matrices, this.memo);
     this.anyEase = this.eased;
     if (this.anyEase) this.easeCurves = packEases(this.easeCurves, this.eases);

@@ -12,7 +12,10 @@
 // be read exactly as parseScene reads it (then the caller runs parseScene,
 // whose errors stay the only ones ever reported); otherwise the wire holds
 // what toWire(parseScene(text).scene) holds, bit for bit, whatever the
-// chunks. It gives up (null) on: text JSON.parse refuses; a repeated key
+// chunks, but for the Catmull-Rom and squad fields: the keys are packed
+// without them (`tangents: false`; about a fifth of the packing's time, and
+// only catmull-rom reads them), and each timeline fills them in, with the
+// same numbers, when first evaluated in that mode. It gives up (null) on: text JSON.parse refuses; a repeated key
 // (JSON.parse keeps the last silently; found by counting ':' in the text
 // against the properties plus the colons inside strings of the parsed tree,
 // exact when no string can hold an escaped colon: so in a text with a
@@ -134,7 +137,7 @@ export class ScenePacker {
     if (tally.props + tally.colons !== split.colons || (split.backslash && tally.colonInString)) return null;
     const keys = this.keys.done(this.objects.length, this.unkeyed, parts.timeline.start);
     const objects: WireObject[] = parts.objects.map(objectFields);
-    const wire: SceneWire = { scene: withObjects(parts, objects), ...keys };
+    const wire: SceneWire = { scene: withObjects(parts, objects), ...keys, tangents: false };
     return { wire, transfer: wireTransfer(wire) };
   }
 }
@@ -241,7 +244,7 @@ class KeyArrays {
     const memo = this.memo;
     memo.flips = NO_FLIPS;
     memo.frames = NO_FRAMES;
-    const data = packKeys(view, frames, this.scratch.matrices(this.matrices, a, count), memo);
+    const data = packKeys(view, frames, this.scratch.matrices(this.matrices, a, count), memo, false); // no tangents: see the header
     if (data !== view) view.set(data);
     this.flips.set(memo.flips, a);
   }

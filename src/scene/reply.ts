@@ -3,7 +3,8 @@
 // (packscene.ts, the fast path, when it can; else parseScene then toWire)
 // or every problem parseScene finds.
 // Invariants: never throws; the reply is the one parseScene + toWire would
-// give, bit for bit (packscene.ts gives up rather than differ); a failed
+// give, bit for bit but for the fast path's left-out tangents (packscene.ts:
+// filled in by the timelines; it gives up rather than differ); a failed
 // parse transfers nothing.
 // Cost: O(text); a file the fast path gives up on is read twice.
 import type { SceneError } from './check';

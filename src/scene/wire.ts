@@ -4,7 +4,8 @@
 // as small plain records (structured-cloned). The scene
 // parse worker sends it; the page rebuilds the Scene, timelines in slices.
 // Invariants: fromWire(toWire(s)) holds the same keys (eases included), fields
-// and order as s;
+// and order as s, and its timelines evaluate bit for bit as s's (a wire
+// without tangents, `tangents: false`, gets them filled in when needed);
 // toWire never reads a Timeline's internals, only its public API; the typed
 // arrays of a wire are owned by whoever receives them (transfer list).
 // The worker's reply is built in reply.ts (parseReply).
@@ -47,6 +48,13 @@ export interface SceneWire {
   readonly keyEases: Ease[] | null;
   /** The keys' matrices and packed data, blocks in key order covering every key. */
   readonly keyBlocks: KeyBlock[];
+  /**
+   * false: the packed data leaves out the Catmull-Rom and squad fields
+   * (anim/keys.ts packKeys' `tangents`; the parse worker's fast path), which
+   * each timeline fills in when first evaluated in catmull-rom. Absent: the
+   * data holds every field.
+   */
+  readonly tangents?: false;
 }
 
 /** The buffers of a wire to hand to postMessage. */
@@ -94,6 +102,7 @@ export function toWire(scene: Scene): { wire: SceneWire; transfer: ArrayBuffer[]
  */
 export async function fromWire(wire: SceneWire, pause: () => Promise<void>, slice = 500): Promise<Scene> {
   const { keyStart, keyFrames, keyEases, keyBlocks } = wire;
+  const tangents = wire.tangents !== false;
   const objects = wire.scene.objects;
   const out: SceneObject[] = new Array(objects.length);
   let block = 0;
@@ -112,7 +121,7 @@ export async function fromWire(wire: SceneWire, pause: () => Promise<void>, slic
         matrices[k - a] = m.subarray(16 * (k - base), 16 * (k - base) + 16);
         eases[k - a] = keyEases ? keyEases[k] : 'linear';
       }
-      out[i] = { ...objects[i], timeline: Timeline.adopt(frames, matrices, eases, data.subarray(STRIDE * (a - base), STRIDE * (b - base)), flips.subarray(a - base, b - base)) };
+      out[i] = { ...objects[i], timeline: Timeline.adopt(frames, matrices, eases, data.subarray(STRIDE * (a - base), STRIDE * (b - base)), flips.subarray(a - base, b - base), tangents) };
     }
   }
   return { ...wire.scene, objects: out };

@@ -12,7 +12,7 @@ import { parseScene } from '../../src/scene';
 import { ScenePacker, packScene } from '../../src/scene/packscene';
 import { parseReply } from '../../src/scene/reply';
 import { fromWire, type SceneWire, toWire } from '../../src/scene/wire';
-import { STRIDE } from '../../src/anim/keys';
+import { ARC, DT, M, STRIDE, fillTangents } from '../../src/anim/keys';
 import { cases, textOf } from './badfiles';
 import { I, base, tr } from './fixtures';
 
@@ -94,8 +94,35 @@ function joined(w: SceneWire, field: 'matrices' | 'data' | 'flips'): Uint8Array 
   return out;
 }
 
-/** The two wires hold the same scene and the same keys, bit for bit, fields in the same order. */
-function expectSame(fast: SceneWire, slow: SceneWire): void {
+/**
+ * A wire packed without tangents (the fast path's, `tangents: false`) with
+ * each object's filled in (keys.ts fillTangents, as its timelines do when
+ * first evaluated in catmull-rom), after checking that it did leave them
+ * out: every Catmull-Rom and squad field still zero. Any other wire as it
+ * is. Copies; the wire is not written.
+ */
+function withTangents(w: SceneWire): SceneWire {
+  if (w.tangents !== false) return w;
+  const blocks = w.keyBlocks.map((b) => ({ ...b, data: b.data.slice() }));
+  let block = 0;
+  for (let i = 0; i + 1 < w.keyStart.length; i++) {
+    const a = w.keyStart[i], e = w.keyStart[i + 1];
+    while (a >= blocks[block].first + blocks[block].count) block++;
+    const b = blocks[block], view = b.data.subarray(STRIDE * (a - b.first), STRIDE * (e - b.first));
+    for (let k = 0; k < e - a; k++) {
+      for (let f = DT; f < M; f++) expect(view[k * STRIDE + f]).toBe(0);
+      expect(view[k * STRIDE + ARC + 2]).toBe(0);
+      expect(view[k * STRIDE + ARC + 3]).toBe(0);
+    }
+    fillTangents(view, Array.from(w.keyFrames.subarray(a, e)));
+  }
+  const { tangents: _left, ...rest } = w;
+  return { ...rest, keyBlocks: blocks };
+}
+
+/** The two wires hold the same scene and the same keys, bit for bit, fields in the same order (the fast one's tangents filled in). */
+function expectSame(first: SceneWire, second: SceneWire): void {
+  const fast = withTangents(first), slow = withTangents(second);
   expect(fast.scene).toEqual(slow.scene);
   expect(Object.keys(fast.scene)).toEqual(Object.keys(slow.scene));
   fast.scene.objects.forEach((o, i) => expect(Object.keys(o)).toEqual(Object.keys(slow.scene.objects[i])));
@@ -124,6 +151,7 @@ describe('packScene (the parse worker fast path)', () => {
       expect(fast === null).toBe(unsure);
       const reply = parseReply(t, 'gen.json').reply;
       if (!reply.ok) throw new Error('a valid scene was refused');
+      if (fast) expect(fast.wire.tangents).toBe(false);
       if (fast) expectSame(fast.wire, reference(t));
       expectSame(reply.wire, reference(t));
     }), { numRuns: 200 });
