@@ -38,6 +38,7 @@ import { CameraRig } from './ui/viewport/camerarig';
 import { DrawList, type OverlayProvider } from './ui/viewport/drawlist';
 import { markDrawn } from './ui/viewport/drawnstate';
 import { MovedItemsTracker } from './ui/viewport/moveditems';
+import { fillTangentsAtIdle } from './ui/session/tangentfill';
 import { LazyExportFrames } from './ui/viewport/exportframes';
 import { Framer } from './ui/viewport/framer';
 import { ManipulatorTool } from './ui/viewport/manipulator';
@@ -263,6 +264,7 @@ export class Studio implements ActionHost {
     engine.onChange((nodes) => this.moved.nodesMoved(nodes, itemOf));
     this.rig.setCameras(scene.cameras);
     this.framer.installed(meshes);
+    fillTangentsAtIdle(scene.objects.map((o) => o.timeline)); // a worker-packed scene's catmull-rom fields, before anyone asks
     this.shownFrame = Number.NaN;
     this.syncTools();
   }
