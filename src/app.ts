@@ -164,6 +164,9 @@ export class Studio implements ActionHost {
   async start(search: string, early?: EarlyOpen): Promise<void> {
     const url = new URLSearchParams(search).get('scene');
     const ready = url && early ? this.files.prepareEarly(early) : undefined; // the worker fetches and parses while the rest starts
+    // The drawing buffer gets its size now, while the scene downloads: allocating it (multisampled) made
+    // the first frame after a big open wait 100-270 ms in SwiftShader. The frame loop re-measures each frame.
+    this.renderer.resize();
     void listExamples().then((list) => this.toolbar.setExamples(list));
     void this.tool.load().then(() => this.requestDraw()); this.inspector.preload(); // pointer half now, inspector fields at idle
     this.keeper = await WorkKeeper.open(this.store, (st) => this.autosaveView.show(st));
