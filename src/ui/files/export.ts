@@ -7,7 +7,8 @@
 // opening another scene cancels a running job; the buttons are disabled
 // while a job runs; MP4 is offered only where H.264 can be encoded.
 // Cost: nothing until a button is pressed, except one isConfigSupported
-// probe after start (the MP4 offer; its small module loads on demand too).
+// probe at idle once the first scene is in (the MP4 offer; its small module
+// loads on demand too).
 import { ExportPanel } from './exportpanel';
 import type { ExportHost, Job, JobContext, JobKind } from './exportjob';
 
@@ -25,10 +26,20 @@ export class ExportController {
       onFrames: () => this.run('frames'),
       onCancel: () => this.cancel('Export cancelled; nothing was saved.'),
     });
+    let offered = false;
+    const offer = () => {
+      if (offered) return;
+      offered = true;
+      // At idle after the first scene is in: the probe (and the encoder check it starts in the
+      // GPU process) stays off a big open's critical path, whose parse shares the machine's cores.
+      ((globalThis as { requestIdleCallback?: (f: () => void) => void }).requestIdleCallback ?? setTimeout)(() => void this.offerFormats());
+    };
     host.store.changed.subscribe((c) => {
-      if (c.kind === 'load') this.cancel('Export cancelled: another scene was opened.');
+      if (c.kind !== 'load') return;
+      this.cancel('Export cancelled: another scene was opened.');
+      offer();
     });
-    void this.offerFormats();
+    if (host.store.session) offer();
   }
 
   /** True while a job runs. */
