@@ -90,6 +90,7 @@ export class Timeline {
    * keeps the last one). Throws RangeError for bad keys.
    */
   constructor(keys: Iterable<KeyInput>) {
+    if (keys === ADOPTING) return; // adopt() sets the keys; the fields above give it the same shape
     this.replaceKeys(keys);
     this.version = 0;
   }
@@ -107,7 +108,7 @@ export class Timeline {
    * (packKeys' `tangents`), filled in when first needed.
    */
   static adopt(frames: number[], matrices: Float64Array[], eases: Ease[], data: Float64Array, flips?: Uint8Array, tangents = true): Timeline {
-    const t = new Timeline([{ frame: frames[0], matrix: matrices[0] }]); // same shape as every timeline; packs nothing
+    const t = new Timeline(ADOPTING); // same shape as every timeline; checks, copies and packs nothing
     t.keyFrames = frames;
     t.matrices = matrices;
     t.eases = eases;
@@ -407,6 +408,9 @@ export class Timeline {
     this.stale = false;
   }
 }
+
+/** The constructor's argument from adopt(): build the fields only (adopt fills them). */
+const ADOPTING: Iterable<KeyInput> = [];
 
 /** Keys sorted by frame; of keys with the same frame the last one given stays. */
 function dedupe(list: Key[]): Key[] {
