@@ -39,6 +39,7 @@ import { DrawList, type OverlayProvider } from './ui/viewport/drawlist';
 import { markDrawn } from './ui/viewport/drawnstate';
 import { MovedItemsTracker } from './ui/viewport/moveditems';
 import { fillTangentsAtIdle } from './ui/session/tangentfill';
+import { atIdle } from './ui/session/idle';
 import { LazyExportFrames } from './ui/viewport/exportframes';
 import { Framer } from './ui/viewport/framer';
 import { ManipulatorTool } from './ui/viewport/manipulator';
@@ -185,7 +186,7 @@ export class Studio implements ActionHost {
     if (errors.length > 0) this.errors.show(errors);
     requestAnimationFrame(this.tickFn);
     // After the first frame has sized the canvas: the first selection's drawing code, run at idle.
-    requestAnimationFrame(() => ((globalThis as { requestIdleCallback?: (f: () => void) => void }).requestIdleCallback ?? setTimeout)(() => this.renderer.warm()));
+    requestAnimationFrame(() => atIdle(() => this.renderer.warm()));
   }
 
   /** The dope sheet's selected keys (object index -> frames), or null: what the graph editor's presets apply to. */

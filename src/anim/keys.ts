@@ -242,9 +242,15 @@ function hash(m: ArrayLike<number>, o: number): number {
 }
 
 /** Copies the packing in `data` (memo: its signs and frames) to module scope; returns the number of keys remembered. */
-function rememberPacking(data: Float64Array, memo: PackMemo): number {
+/** Whether `memo` describes the packing in `data` (one flip and one frame per packed key): then packKeys reuses it. */
+export function memoDescribes(data: Float64Array, memo: PackMemo): boolean {
   const count = data.length / STRIDE;
-  if (count === 0 || memo.flips.length !== count || memo.frames.length !== count) return 0;
+  return count > 0 && memo.flips.length === count && memo.frames.length === count;
+}
+
+function rememberPacking(data: Float64Array, memo: PackMemo): number {
+  if (!memoDescribes(data, memo)) return 0;
+  const count = data.length / STRIDE;
   if (remembered.length < data.length) remembered = new Float64Array(2 * data.length);
   remembered.set(data);
   if (rememberedFrames.length < count) rememberedFrames = new Float64Array(2 * count);

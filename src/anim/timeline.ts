@@ -18,7 +18,7 @@
 // O(log n) after a seek, then, for an eased key, the bezier solve (a few
 // Newton steps), then one small kernel per mode; no allocation.
 import type { Mode } from './mode';
-import { M, STRIDE, fillTangents, packKeys, packMemo } from './keys';
+import { M, STRIDE, fillTangents, memoDescribes, packKeys, packMemo } from './keys';
 import { type Segment, runKernel } from './kernels';
 import { type Ease, HOLD_CURVE, LINEAR_CURVE, packEases, toEase } from './ease';
 import { bezierEaseAt } from '../math';
@@ -394,11 +394,10 @@ export class Timeline {
   }
 
   private prepare(): void {
-    // A packing without tangents is completed first: the repack reuses the old one's fields (the memo).
-    // (it does so only when the memo describes it: its frames, one per packed key; else the repack is fresh).
+    // A packing without tangents is completed first when the repack will reuse its fields (the memo
+    // describes it: its frames are the old keys'); else the repack is fresh and writes them all.
     if (!this.tangents) {
-      const old = this.memo.frames;
-      if (old.length > 0 && old.length * STRIDE === this.data.length && this.memo.flips.length === old.length) fillTangents(this.data, old);
+      if (memoDescribes(this.data, this.memo)) fillTangents(this.data, this.memo.frames);
       this.tangents = true;
     }
     this.data = packKeys(this.data, this.keyFrames, this.matrices, this.memo);

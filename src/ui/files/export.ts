@@ -9,6 +9,7 @@
 // Cost: nothing until a button is pressed, except one isConfigSupported
 // probe at idle once the first scene is in (the MP4 offer; its small module
 // loads on demand too).
+import { atIdle } from '../session/idle';
 import { ExportPanel } from './exportpanel';
 import type { ExportHost, Job, JobContext, JobKind } from './exportjob';
 
@@ -32,7 +33,7 @@ export class ExportController {
       offered = true;
       // At idle after the first scene is in: the probe (and the encoder check it starts in the
       // GPU process) stays off a big open's critical path, whose parse shares the machine's cores.
-      ((globalThis as { requestIdleCallback?: (f: () => void) => void }).requestIdleCallback ?? setTimeout)(() => void this.offerFormats());
+      atIdle(() => void this.offerFormats());
     };
     host.store.changed.subscribe((c) => {
       if (c.kind !== 'load') return;

@@ -8,28 +8,14 @@
 // twice (ensureTangents returns at once for a complete timeline).
 // Cost: O(keys) in all, in idle slices; none for scenes parsed on the page.
 import type { Timeline } from '../../anim';
-
-/** requestIdleCallback's deadline, as far as this module reads it. */
-interface Deadline {
-  timeRemaining(): number;
-}
+import { atIdle, type Deadline } from './idle';
 
 type Idle = (work: (deadline: Deadline) => void) => void;
-
-/** The page's requestIdleCallback, or a timer that grants 8 ms slices where there is none. */
-const pageIdle: Idle = (work) => {
-  const ric = (globalThis as { requestIdleCallback?: (f: (d: Deadline) => void) => void }).requestIdleCallback;
-  if (ric) ric(work);
-  else setTimeout(() => {
-    const end = performance.now() + 8;
-    work({ timeRemaining: () => end - performance.now() });
-  }, 50);
-};
 
 let generation = 0;
 
 /** Fills the tangents of `timelines` at idle, a few objects per slice, until done or called again. */
-export function fillTangentsAtIdle(timelines: readonly Timeline[], idle: Idle = pageIdle): void {
+export function fillTangentsAtIdle(timelines: readonly Timeline[], idle: Idle = atIdle): void {
   const mine = ++generation;
   let next = 0;
   const slice = (deadline: Deadline) => {

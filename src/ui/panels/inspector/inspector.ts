@@ -13,6 +13,7 @@
 // alone and lays out only the fields whose text it writes.
 // Cost: one dynamic import and the fields' DOM (~200 ms CPU on a slow
 // machine), at idle when preloaded; O(1) per call.
+import { atIdle } from '../../session/idle';
 import { el } from '../../widgets/dom';
 import type { InspectorFields } from './fields';
 import type { InspectorCallbacks, InspectorInfo } from './types';
@@ -60,7 +61,7 @@ export class Inspector {
 
   /** Loads and builds the fields when the page is next idle, so a first selection does not wait for them. */
   preload(): void {
-    ((globalThis as { requestIdleCallback?: (f: () => void) => void }).requestIdleCallback ?? setTimeout)(() => this.load());
+    atIdle(() => this.load());
   }
 
   private load(): void {
