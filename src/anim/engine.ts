@@ -10,18 +10,22 @@
 // last evaluation (Timeline.playbackSpan, kept per node until its timeline,
 // pose or mode changes) skips the timeline's search and checks; in
 // polar-slerp its kernel and world product run fused (kernels.ts
-// polarSlerpInto). Same numbers as Timeline.evaluate, bit for bit
-// (tests/anim/playback.test.ts).
+// polarSlerpInto) from the node's record, a copy of the segment's inputs
+// made when the span is found, so a frame reads one array in order. Same
+// numbers as Timeline.evaluate, bit for bit (tests/anim/playback.test.ts).
+// The fused step writes the upper three rows only: every matrix the engine
+// holds ends in 0 0 0 1 (the kernels, key copies and affine products write
+// it, and a recorded node's matrices were last written by them).
 // Idle updates (no frame change, no flag set, no timeline edited anywhere:
 // Timeline.edits) return at once.
 // Cost: update is a flag check per node plus one kernel and one affine
-// product per changed node (~80-95 ns per animated object in polar-slerp on
+// product per changed node (~62 ns per animated object in polar-slerp on
 // the 2-core test machine, see bench/engine.bench.ts); evaluateAll O(n);
 // evaluateWorld O(depth).
 import type { Mode } from './mode';
 import { type FrameRef, Timeline } from './timeline';
 import { copyMatrix, graphOrder, multiplyAffine, sameMatrix } from './graph';
-import { type Segment, polarSlerpInto, runKernel } from './kernels';
+import { SLERP_FIELDS, SLERP_FIELDS_B, type Segment, polarSlerpInto, runKernel } from './kernels';
 import { STRIDE } from './keys';
 import { LINEAR_CURVE } from './ease';
 import { bezierEaseAt } from '../math';
@@ -54,6 +58,8 @@ const same = (a: Float64Array, o: number, b: Float64Array) => sameMatrix(a, o, b
 const polarSlerp = polarSlerpInto;
 const run = runKernel;
 const ease = bezierEaseAt;
+/** Numbers per node in Engine.records: the span's first and last frame and length, then what polarSlerpInto reads of its two keys. */
+const RECORD = 3 + SLERP_FIELDS + SLERP_FIELDS_B;
 /** The segment of the playback path's kernel calls (the timeline's own is module-private there). */
 const seg: Segment = { a: 0, b: 0, h: 0, t: 0 };
 
@@ -97,6 +103,15 @@ export class Engine {
   private readonly spans: Float64Array;
   private readonly spanCurves: Float64Array[];
   private readonly spanData: (Float64Array | null)[];
+  /**
+   * Per node in polar-slerp with a span (recorded[i] = 1), its record at
+   * records[RECORD·i..]: the span's first and last frame and length, then the
+   * fields of its two keys that the polar-slerp kernel reads, so the default
+   * mode's playback reads one array in order. Copied from the timeline's packed data when the span is found;
+   * dropped (recorded[i] = 0) with the span.
+   */
+  private readonly records: Float64Array;
+  private readonly recorded: Uint8Array;
   /** changedBuf.subarray(0, count), made once per count: update() returns them without allocating. */
   private readonly changedViews: (Int32Array | null)[];
   /** The empty change list. */
@@ -139,6 +154,8 @@ export class Engine {
     this.spans = new Float64Array(4 * n);
     this.spanCurves = new Array<Float64Array>(n).fill(LINEAR_CURVE);
     this.spanData = new Array<Float64Array | null>(n).fill(null);
+    this.records = new Float64Array(RECORD * n);
+    this.recorded = new Uint8Array(n);
     this.changedViews = new Array<Int32Array | null>(n + 1).fill(null);
     this.noChange = this.changedViews[0] = this.changedBuf.subarray(0, 0);
   }
@@ -262,10 +279,12 @@ export class Engine {
   update(): Int32Array {
     // Idle (no frame change, flag or edit of any timeline since the last pass): nothing can have changed.
     if (!this.frameDirty && !this.anyDirty && !this.allDirty && Timeline.edits === this.seenEdits) return this.noChange;
+    // Without an edit of any timeline since the last pass, no version can differ from the one it saw.
+    const edited = Timeline.edits !== this.seenEdits;
     this.seenEdits = Timeline.edits;
     const changed = this.changedBuf;
     // Fields read once into locals: the loop makes calls, after which V8 would load each field again.
-    const { order, parents, timelines, versions, dirty, held, modes, localViews, worldBuf, localBuf, worldChanged, clock, spans, spanCurves, spanData } = this;
+    const { order, parents, timelines, versions, dirty, held, modes, localViews, worldBuf, localBuf, worldChanged, clock, spans, spanCurves, spanData, records, recorded } = this;
     const frame = clock.frame;
     const n = this.size;
     const sceneMode = this.sceneMode;
@@ -275,11 +294,24 @@ export class Engine {
     for (let k = 0; k < n; k++) {
       const i = order[k];
       const p = parents[i];
-      const timeline = timelines[i];
       let moved: boolean;
-      if (allDirty || dirty[i] === 1 || timeline.version !== versions[i]) moved = this.refreshLocal(i);
+      if (allDirty || dirty[i] === 1 || (edited && timelines[i].version !== versions[i])) moved = this.refreshLocal(i);
       else if (!frameDirty) moved = false;
-      else {
+      else if (recorded[i] === 1 && frame > records[RECORD * i] && frame < records[RECORD * i + 1]) {
+        // The default mode, still inside the span: kernel and world product in one pass from the node's record
+        // (held[i] is already -1; polar-slerp's overshoot kernel is itself).
+        const r = RECORD * i;
+        seg.a = r + 3;
+        seg.b = r + 3 + SLERP_FIELDS;
+        seg.t = (frame - records[r]) / records[r + 2];
+        const curve = spanCurves[i];
+        if (curve !== LINEAR_CURVE) ease(seg, curve, 0);
+        polarSlerp(localBuf, worldBuf, 16 * i, p < 0 ? -1 : 16 * p, records, seg);
+        worldChanged[i] = 1;
+        changed[count++] = i;
+        continue;
+      } else {
+        const timeline = timelines[i];
         const mode = modes[i] ?? sceneMode;
         const d = spanData[i];
         const s = 4 * i;
@@ -296,13 +328,6 @@ export class Engine {
             over = !(seg.t >= 0 && seg.t <= 1);
           }
           held[i] = -1;
-          if (mode === 'polar-slerp') {
-            // The default mode: kernel and world product in one pass (polar-slerp's overshoot kernel is itself).
-            polarSlerp(localBuf, worldBuf, 16 * i, p < 0 ? -1 : 16 * p, d, seg);
-            worldChanged[i] = 1;
-            changed[count++] = i;
-            continue;
-          }
           run(localViews[i], d, seg, mode, over);
           moved = true;
         } else if (timeline.size < 2) moved = false;
@@ -312,7 +337,9 @@ export class Engine {
           const key = timeline.heldKey;
           moved = !(key >= 0 && key === held[i]);
           held[i] = key;
-          spanData[i] = timeline.playbackSpan(spans, s, spanCurves, i);
+          const data = (spanData[i] = timeline.playbackSpan(spans, s, spanCurves, i));
+          if (data !== null && mode === 'polar-slerp') this.record(i, data);
+          else recorded[i] = 0;
         }
       }
       if (moved || (p >= 0 && worldChanged[p] === 1)) {
@@ -407,6 +434,7 @@ export class Engine {
   private refreshLocal(i: number): boolean {
     const timeline = this.timelines[i];
     this.spanData[i] = null;
+    this.recorded[i] = 0;
     if (timeline.version !== this.versions[i]) {
       this.versions[i] = timeline.version;
       this.dropPose(i);
@@ -418,6 +446,20 @@ export class Engine {
     if (!this.allDirty && same(this.localBuf, 16 * i, scratch)) return false;
     copy(this.localBuf, 16 * i, scratch, 0);
     return true;
+  }
+
+  /** Fills node i's record from its span (spans[4i..]) and the timeline's packed data; marks it recorded. */
+  private record(i: number, d: Float64Array): void {
+    const r = RECORD * i;
+    const s = 4 * i;
+    const a = this.spans[s + 3] | 0;
+    const records = this.records;
+    records[r] = this.spans[s];
+    records[r + 1] = this.spans[s + 1];
+    records[r + 2] = this.spans[s + 2];
+    for (let k = 0; k < SLERP_FIELDS; k++) records[r + 3 + k] = d[a + k];
+    for (let k = 0; k < SLERP_FIELDS_B; k++) records[r + 3 + SLERP_FIELDS + k] = d[a + STRIDE + k];
+    this.recorded[i] = 1;
   }
 
   private dropPose(i: number): void {

@@ -14,13 +14,14 @@
 // object, not as number arguments, so the polymorphic dispatch never boxes
 // a double (nor do the helpers' calls).
 // polarSlerpInto is also the engine's fused playback step (the polar-slerp
-// kernel and the world product in one pass).
+// kernel and the world product in one pass), there on a copy of the
+// segment's two keys (the fields it reads, SLERP_FIELDS of the first and
+// SLERP_FIELDS_B of the second, one after the other) in the engine's records.
 // Cost: step 16 copies; linear-matrix 16 lerps; polar-slerp 12 lerps, two
 // sines, a square root and 27 multiply-adds; catmull-rom 12 Hermite terms and
 // three slerps (two with precomputed angles, one with an acos).
 import type { Mode } from './mode';
 import { ARC, DS, DT, M, Q, QIN, QOUT, S, T } from './keys';
-import { copyMatrix } from './graph';
 
 /** The segment being evaluated: offsets of its two packed keys, its length in frames, the fraction. */
 export interface Segment {
@@ -55,6 +56,11 @@ function linearMatrix(out: Float64Array, d: Float64Array, seg: Segment): void {
 /** polarSlerpInto's `po` for "the local matrix only". */
 const LOCAL_ONLY = -2;
 
+/** How many numbers of a packed key polarSlerpInto reads at seg.a (translation, quaternion, stretch, arc: keys.ts puts them first). */
+export const SLERP_FIELDS = ARC + 2;
+/** How many it reads at seg.b (translation, quaternion, stretch). */
+export const SLERP_FIELDS_B = S + 9;
+
 /** polar-slerp into out[0..16): the timelines' kernel, polarSlerpInto without a world matrix. */
 function polarSlerp(out: Float64Array, d: Float64Array, seg: Segment): void {
   polarSlerpInto(out, out, 0, LOCAL_ONLY, d, seg);
@@ -68,7 +74,9 @@ function polarSlerp(out: Float64Array, d: Float64Array, seg: Segment): void {
  * (graph.ts multiplyAffine's terms in its order: the same numbers), or a
  * copy of local for po = -1 (a root), or nothing for LOCAL_ONLY. With a
  * world matrix it is the engine's whole playback step for a node, ~20%
- * faster than the kernel followed by the product (bench/engine.bench.ts).
+ * faster than the kernel followed by the product (bench/engine.bench.ts);
+ * there it writes the upper three rows only, since the engine's matrices
+ * keep their last row 0 0 0 1 (LOCAL_ONLY writes all four).
  */
 export function polarSlerpInto(local: Float64Array, world: Float64Array, o: number, po: number, d: Float64Array, seg: Segment): void {
   const a = seg.a;
@@ -117,12 +125,19 @@ export function polarSlerpInto(local: Float64Array, world: Float64Array, o: numb
   const m12 = d[a + T] + (d[b + T] - d[a + T]) * t;
   const m13 = d[a + T + 1] + (d[b + T + 1] - d[a + T + 1]) * t;
   const m14 = d[a + T + 2] + (d[b + T + 2] - d[a + T + 2]) * t;
-  local[o] = m0; local[o + 1] = m1; local[o + 2] = m2; local[o + 3] = 0;
-  local[o + 4] = m4; local[o + 5] = m5; local[o + 6] = m6; local[o + 7] = 0;
-  local[o + 8] = m8; local[o + 9] = m9; local[o + 10] = m10; local[o + 11] = 0;
-  local[o + 12] = m12; local[o + 13] = m13; local[o + 14] = m14; local[o + 15] = 1;
+  local[o] = m0; local[o + 1] = m1; local[o + 2] = m2;
+  local[o + 4] = m4; local[o + 5] = m5; local[o + 6] = m6;
+  local[o + 8] = m8; local[o + 9] = m9; local[o + 10] = m10;
+  local[o + 12] = m12; local[o + 13] = m13; local[o + 14] = m14;
+  if (po === LOCAL_ONLY) {
+    local[o + 3] = 0; local[o + 7] = 0; local[o + 11] = 0; local[o + 15] = 1;
+    return;
+  }
   if (po < 0) {
-    if (po !== LOCAL_ONLY) copyMatrix(world, o, local, o);
+    world[o] = m0; world[o + 1] = m1; world[o + 2] = m2;
+    world[o + 4] = m4; world[o + 5] = m5; world[o + 6] = m6;
+    world[o + 8] = m8; world[o + 9] = m9; world[o + 10] = m10;
+    world[o + 12] = m12; world[o + 13] = m13; world[o + 14] = m14;
     return;
   }
   const p0 = world[po], p1 = world[po + 1], p2 = world[po + 2];
@@ -141,7 +156,6 @@ export function polarSlerpInto(local: Float64Array, world: Float64Array, o: numb
   world[o + 12] = p0 * m12 + p4 * m13 + p8 * m14 + p12;
   world[o + 13] = p1 * m12 + p5 * m13 + p9 * m14 + p13;
   world[o + 14] = p2 * m12 + p6 * m13 + p10 * m14 + p14;
-  world[o + 3] = 0; world[o + 7] = 0; world[o + 11] = 0; world[o + 15] = 1;
 }
 
 /** Translation and stretch on time-aware Catmull-Rom (Hermite) splines, rotation on squad. */

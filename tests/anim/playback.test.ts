@@ -1,7 +1,8 @@
 // The engine's playback path against the plain evaluation, bit for bit.
 // Engine.update evaluates a node still inside the segment of its last
 // evaluation on its own (no search; in polar-slerp the kernel and the world
-// product fused, kernels.ts polarSlerpInto). Property: after any sequence of
+// product fused, kernels.ts polarSlerpInto, from the node's record of the
+// segment's inputs). Property: after any sequence of
 // frame changes, steps, edits, ease and mode changes and poses, every local
 // and world matrix equals what Timeline.evaluate and the affine product give
 // (poses for posed nodes), bit for bit, and every node whose world matrix
@@ -151,6 +152,27 @@ describe('engine playback path', () => {
         }
       }
     }
+  });
+
+  it('a pose whose last row is not 0 0 0 1 leaves nothing behind once playback moves on', () => {
+    // The fused step writes the upper rows only; the pose's odd last row must be gone after the refresh.
+    const at = (x: number) => [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x, 0, 0, 1];
+    const nodes: EngineNode[] = [0, 1].map((i) => ({ name: `n${i}`, parent: i - 1, timeline: new Timeline([{ frame: 0, matrix: at(i) }, { frame: 10, matrix: at(i + 10) }]), mode: null }));
+    const e = new Engine(nodes, { start: 0, end: 10, fps: 24, mode: 'polar-slerp' });
+    e.setFrame(1.5);
+    e.update();
+    e.setPose(1, [2, 0, 0, 0.5, 0, 2, 0, 0.25, 0, 0, 2, -1, 3, 4, 5, 7]);
+    e.update();
+    for (const frame of [2.5, 3.5, 4.25]) {
+      e.setFrame(frame);
+      e.update();
+      const want = expected(e);
+      for (let i = 0; i < 2; i++) {
+        expect(firstDifference(e.local(i), want.local.subarray(16 * i)), `local ${i} at ${frame}`).toBe(-1);
+        expect(firstDifference(e.world(i), want.world.subarray(16 * i)), `world ${i} at ${frame}`).toBe(-1);
+      }
+    }
+    expect([...e.world(1)].filter((_, k) => k % 4 === 3)).toEqual([0, 0, 0, 1]);
   });
 
   it('an idle update reports nothing; an edit, pose or mode change after it is picked up by the next', () => {
