@@ -2,7 +2,8 @@
 // playback, unkeyed poses, and the update step that recomputes only what
 // changed (local then world matrices) and tells listeners which nodes changed
 // (the original framework's transformation event).
-// Invariants: local(i)/world(i) are stable views into two flat buffers;
+// Invariants: local(i)/world(i) are stable views into two flat buffers
+// (local(i) brings its view up to date first: see below);
 // nodes are processed parents-first in a precomputed order (no recursion);
 // matrices are affine. update() and the evaluate* methods allocate nothing
 // (frames reach the timelines by reference, see FrameRef).
@@ -13,19 +14,22 @@
 // polarSlerpInto) from the node's record, a copy of the segment's inputs
 // made when the span is found, so a frame reads one array in order. Same
 // numbers as Timeline.evaluate, bit for bit (tests/anim/playback.test.ts).
-// The fused step writes the upper three rows only: every matrix the engine
-// holds ends in 0 0 0 1 (the kernels, key copies and affine products write
-// it, and a recorded node's matrices were last written by them).
+// The fused step writes the upper three rows of the world matrix only: every
+// matrix the engine holds ends in 0 0 0 1 (the kernels, key copies and
+// affine products write it, and a recorded node's matrices were last written
+// by them). It leaves the local matrix behind (only a selected object's is
+// read per frame) and keeps its fraction: local(i) and the engine's own
+// readers of a local matrix make it from the record first (catchUp).
 // Idle updates (no frame change, no flag set, no timeline edited anywhere:
 // Timeline.edits) return at once.
 // Cost: update is a flag check per node plus one kernel and one affine
-// product per changed node (~62 ns per animated object in polar-slerp on
+// product per changed node (~58 ns per animated object in polar-slerp on
 // the 2-core test machine, see bench/engine.bench.ts); evaluateAll O(n);
 // evaluateWorld O(depth).
 import type { Mode } from './mode';
 import { type FrameRef, Timeline } from './timeline';
 import { copyMatrix, graphOrder, multiplyAffine, sameMatrix } from './graph';
-import { SLERP_FIELDS, SLERP_FIELDS_B, type Segment, polarSlerpInto, runKernel } from './kernels';
+import { LOCAL_ONLY, SLERP_FIELDS, SLERP_FIELDS_B, type Segment, polarSlerpInto, runKernel } from './kernels';
 import { STRIDE } from './keys';
 import { LINEAR_CURVE } from './ease';
 import { bezierEaseAt } from '../math';
@@ -58,8 +62,10 @@ const same = (a: Float64Array, o: number, b: Float64Array) => sameMatrix(a, o, b
 const polarSlerp = polarSlerpInto;
 const run = runKernel;
 const ease = bezierEaseAt;
-/** Numbers per node in Engine.records: the span's first and last frame and length, then what polarSlerpInto reads of its two keys. */
-const RECORD = 3 + SLERP_FIELDS + SLERP_FIELDS_B;
+/** Numbers per node in Engine.records: the span's first and last frame and length, what polarSlerpInto reads of its two keys, the last fraction. */
+const RECORD = 3 + SLERP_FIELDS + SLERP_FIELDS_B + 1;
+/** Where a record keeps the fraction of its node's last fused step. */
+const LAST_T = RECORD - 1;
 /** The segment of the playback path's kernel calls (the timeline's own is module-private there). */
 const seg: Segment = { a: 0, b: 0, h: 0, t: 0 };
 
@@ -112,6 +118,13 @@ export class Engine {
    */
   private readonly records: Float64Array;
   private readonly recorded: Uint8Array;
+  /**
+   * 1 where node i's local matrix is behind its world matrix: the fused step
+   * writes the world matrix only, and keeps its fraction in the record
+   * (LAST_T); local(i) and every reader of the local buffer here make it
+   * from the record first (catchUp), with the same numbers.
+   */
+  private readonly behind: Uint8Array;
   /** changedBuf.subarray(0, count), made once per count: update() returns them without allocating. */
   private readonly changedViews: (Int32Array | null)[];
   /** The empty change list. */
@@ -156,6 +169,7 @@ export class Engine {
     this.spanData = new Array<Float64Array | null>(n).fill(null);
     this.records = new Float64Array(RECORD * n);
     this.recorded = new Uint8Array(n);
+    this.behind = new Uint8Array(n);
     this.changedViews = new Array<Int32Array | null>(n + 1).fill(null);
     this.noChange = this.changedViews[0] = this.changedBuf.subarray(0, 0);
   }
@@ -284,7 +298,7 @@ export class Engine {
     this.seenEdits = Timeline.edits;
     const changed = this.changedBuf;
     // Fields read once into locals: the loop makes calls, after which V8 would load each field again.
-    const { order, parents, timelines, versions, dirty, held, modes, localViews, worldBuf, localBuf, worldChanged, clock, spans, spanCurves, spanData, records, recorded } = this;
+    const { order, parents, timelines, versions, dirty, held, modes, localViews, worldBuf, localBuf, worldChanged, clock, spans, spanCurves, spanData, records, recorded, behind } = this;
     const frame = clock.frame;
     const n = this.size;
     const sceneMode = this.sceneMode;
@@ -306,7 +320,9 @@ export class Engine {
         seg.t = (frame - records[r]) / records[r + 2];
         const curve = spanCurves[i];
         if (curve !== LINEAR_CURVE) ease(seg, curve, 0);
-        polarSlerp(localBuf, worldBuf, 16 * i, p < 0 ? -1 : 16 * p, records, seg);
+        polarSlerp(worldBuf, 16 * i, p < 0 ? -1 : 16 * p, records, seg);
+        records[r + LAST_T] = seg.t;
+        behind[i] = 1;
         worldChanged[i] = 1;
         changed[count++] = i;
         continue;
@@ -328,11 +344,13 @@ export class Engine {
             over = !(seg.t >= 0 && seg.t <= 1);
           }
           held[i] = -1;
+          behind[i] = 0;
           run(localViews[i], d, seg, mode, over);
           moved = true;
         } else if (timeline.size < 2) moved = false;
         else {
           // A frame change (the playback path): evaluate in place; the same key held before and after means no change.
+          behind[i] = 0;
           timeline.evaluateAt(localViews[i], clock, mode);
           const key = timeline.heldKey;
           moved = !(key >= 0 && key === held[i]);
@@ -343,6 +361,7 @@ export class Engine {
         }
       }
       if (moved || (p >= 0 && worldChanged[p] === 1)) {
+        if (behind[i] === 1) this.catchUp(i);
         if (p < 0) copy(worldBuf, 16 * i, localBuf, 16 * i);
         else mulAffine(worldBuf, 16 * i, worldBuf, 16 * p, localBuf, 16 * i);
         worldChanged[i] = 1;
@@ -360,8 +379,9 @@ export class Engine {
     return list;
   }
 
-  /** Node i's local matrix after the last update (a live view; do not write). */
+  /** Node i's local matrix after the last update (a view, up to date when this returns; do not write). */
   local(i: number): Float64Array {
+    if (this.behind[i] === 1) this.catchUp(i);
     return this.localViews[i];
   }
 
@@ -443,6 +463,7 @@ export class Engine {
     if (this.posed[i]) copy(scratch, 0, this.poseBuf, 16 * i);
     else timeline.evaluateAt(scratch, this.clock, this.modes[i] ?? this.sceneMode);
     this.held[i] = this.posed[i] ? -2 : timeline.heldKey;
+    if (this.behind[i] === 1) this.catchUp(i);
     if (!this.allDirty && same(this.localBuf, 16 * i, scratch)) return false;
     copy(this.localBuf, 16 * i, scratch, 0);
     return true;
@@ -460,6 +481,16 @@ export class Engine {
     for (let k = 0; k < SLERP_FIELDS; k++) records[r + 3 + k] = d[a + k];
     for (let k = 0; k < SLERP_FIELDS_B; k++) records[r + 3 + SLERP_FIELDS + k] = d[a + STRIDE + k];
     this.recorded[i] = 1;
+  }
+
+  /** Makes node i's local matrix from its record and last fraction (what the fused step left out). */
+  private catchUp(i: number): void {
+    const r = RECORD * i;
+    seg.a = r + 3;
+    seg.b = r + 3 + SLERP_FIELDS;
+    seg.t = this.records[r + LAST_T];
+    polarSlerp(this.localBuf, 16 * i, LOCAL_ONLY, this.records, seg);
+    this.behind[i] = 0;
   }
 
   private dropPose(i: number): void {

@@ -54,31 +54,31 @@ function linearMatrix(out: Float64Array, d: Float64Array, seg: Segment): void {
 }
 
 /** polarSlerpInto's `po` for "the local matrix only". */
-const LOCAL_ONLY = -2;
+export const LOCAL_ONLY = -2;
 
 /** How many numbers of a packed key polarSlerpInto reads at seg.a (translation, quaternion, stretch, arc: keys.ts puts them first). */
 export const SLERP_FIELDS = ARC + 2;
 /** How many it reads at seg.b (translation, quaternion, stretch). */
 export const SLERP_FIELDS_B = S + 9;
 
-/** polar-slerp into out[0..16): the timelines' kernel, polarSlerpInto without a world matrix. */
+/** polar-slerp into out[0..16): the timelines' kernel, polarSlerpInto's local matrix. */
 function polarSlerp(out: Float64Array, d: Float64Array, seg: Segment): void {
-  polarSlerpInto(out, out, 0, LOCAL_ONLY, d, seg);
+  polarSlerpInto(out, 0, LOCAL_ONLY, d, seg);
 }
 
 /**
- * Translation and stretch lerped, rotation slerped, recomposed, in one pass
- * straight into local[o..o+16): the mode the studio plays by default, so
- * nothing here is a call or a trip through scratch memory. Then, from the
- * local matrix still in registers, world[o..o+16) = world[po..]·local
- * (graph.ts multiplyAffine's terms in its order: the same numbers), or a
- * copy of local for po = -1 (a root), or nothing for LOCAL_ONLY. With a
- * world matrix it is the engine's whole playback step for a node, ~20%
- * faster than the kernel followed by the product (bench/engine.bench.ts);
- * there it writes the upper three rows only, since the engine's matrices
- * keep their last row 0 0 0 1 (LOCAL_ONLY writes all four).
+ * Translation and stretch lerped, rotation slerped, recomposed, in one pass:
+ * the mode the studio plays by default, so nothing here is a call or a trip
+ * through scratch memory. For po = LOCAL_ONLY it writes that local matrix
+ * into out[o..o+16). Otherwise it is the engine's whole playback step for a
+ * node, into its world matrix out[o..o+16): from the local matrix still in
+ * registers, out[po..]·local (the parent's world matrix in the same buffer;
+ * graph.ts multiplyAffine's terms in its order: the same numbers), or the
+ * local matrix itself for po = -1 (a root); there it writes the upper three
+ * rows only, since the engine's matrices keep their last row 0 0 0 1, and
+ * no local matrix (the engine makes it when asked for, the same way).
  */
-export function polarSlerpInto(local: Float64Array, world: Float64Array, o: number, po: number, d: Float64Array, seg: Segment): void {
+export function polarSlerpInto(out: Float64Array, o: number, po: number, d: Float64Array, seg: Segment): void {
   const a = seg.a;
   const b = seg.b;
   const t = seg.t;
@@ -125,21 +125,17 @@ export function polarSlerpInto(local: Float64Array, world: Float64Array, o: numb
   const m12 = d[a + T] + (d[b + T] - d[a + T]) * t;
   const m13 = d[a + T + 1] + (d[b + T + 1] - d[a + T + 1]) * t;
   const m14 = d[a + T + 2] + (d[b + T + 2] - d[a + T + 2]) * t;
-  local[o] = m0; local[o + 1] = m1; local[o + 2] = m2;
-  local[o + 4] = m4; local[o + 5] = m5; local[o + 6] = m6;
-  local[o + 8] = m8; local[o + 9] = m9; local[o + 10] = m10;
-  local[o + 12] = m12; local[o + 13] = m13; local[o + 14] = m14;
-  if (po === LOCAL_ONLY) {
-    local[o + 3] = 0; local[o + 7] = 0; local[o + 11] = 0; local[o + 15] = 1;
-    return;
-  }
   if (po < 0) {
-    world[o] = m0; world[o + 1] = m1; world[o + 2] = m2;
-    world[o + 4] = m4; world[o + 5] = m5; world[o + 6] = m6;
-    world[o + 8] = m8; world[o + 9] = m9; world[o + 10] = m10;
-    world[o + 12] = m12; world[o + 13] = m13; world[o + 14] = m14;
+    out[o] = m0; out[o + 1] = m1; out[o + 2] = m2;
+    out[o + 4] = m4; out[o + 5] = m5; out[o + 6] = m6;
+    out[o + 8] = m8; out[o + 9] = m9; out[o + 10] = m10;
+    out[o + 12] = m12; out[o + 13] = m13; out[o + 14] = m14;
+    if (po === LOCAL_ONLY) {
+      out[o + 3] = 0; out[o + 7] = 0; out[o + 11] = 0; out[o + 15] = 1;
+    }
     return;
   }
+  const world = out;
   const p0 = world[po], p1 = world[po + 1], p2 = world[po + 2];
   const p4 = world[po + 4], p5 = world[po + 5], p6 = world[po + 6];
   const p8 = world[po + 8], p9 = world[po + 9], p10 = world[po + 10];

@@ -108,21 +108,24 @@ function expected(e: Engine): { local: Float64Array; world: Float64Array } {
 
 describe('engine playback path', () => {
   it('matches plain evaluation bit for bit and reports every change, after any operations', () => {
+    // Local matrices are looked at after some updates only: the fused step leaves them to be made when
+    // asked for, so asking after every update would hide a reader of a local matrix that is behind.
     fc.assert(fc.property(
-      fc.array(arbNode, { minLength: 1, maxLength: 8 }), arbMode, fc.array(arbOp, { minLength: 1, maxLength: 40 }),
-      (specs, sceneMode, ops) => {
+      fc.array(arbNode, { minLength: 1, maxLength: 8 }), arbMode, fc.array(arbOp, { minLength: 1, maxLength: 40 }), fc.array(fc.boolean(), { minLength: 1, maxLength: 7 }),
+      (specs, sceneMode, ops, looks) => {
         const nodes: EngineNode[] = specs.map((s, i) => ({
           name: `n${i}`, parent: i === 0 ? -1 : Math.floor(s.parentPick * (i + 1)) - 1, timeline: new Timeline(s.keys), mode: s.mode,
         }));
         const e = new Engine(nodes, { start: 0, end: 60, fps: 24, mode: sceneMode });
         let before: Float64Array = new Float64Array(16 * e.size);
-        for (const op of [{ op: 'frame', frame: 0 } as Op, ...ops]) {
+        for (const [k, op] of [{ op: 'frame', frame: 0 } as Op, ...ops].entries()) {
           apply(e, op);
           const changed = new Set(e.update());
           const want = expected(e);
+          const look = looks[k % looks.length];
           for (let i = 0; i < e.size; i++) {
             const where = `node ${i} after ${JSON.stringify(op)}`;
-            expect(firstDifference(e.local(i), want.local.subarray(16 * i)), `local of ${where}`).toBe(-1);
+            if (look) expect(firstDifference(e.local(i), want.local.subarray(16 * i)), `local of ${where}`).toBe(-1);
             expect(firstDifference(e.world(i), want.world.subarray(16 * i)), `world of ${where}`).toBe(-1);
             if (firstDifference(e.world(i), before.subarray(16 * i)) >= 0) expect(changed.has(i), `change of ${where} reported`).toBe(true);
           }
@@ -147,7 +150,8 @@ describe('engine playback path', () => {
         e.update();
         const want = expected(e);
         for (let i = 0; i < 3; i++) {
-          expect(firstDifference(e.local(i), want.local.subarray(16 * i)), `${mode} local ${i} at ${e.frame}`).toBe(-1);
+          // Locals every 5th frame only (see above); node i looks on its own frames, so the three differ.
+          if ((k + i) % 5 === 0) expect(firstDifference(e.local(i), want.local.subarray(16 * i)), `${mode} local ${i} at ${e.frame}`).toBe(-1);
           expect(firstDifference(e.world(i), want.world.subarray(16 * i)), `${mode} world ${i} at ${e.frame}`).toBe(-1);
         }
       }
@@ -173,6 +177,36 @@ describe('engine playback path', () => {
       }
     }
     expect([...e.world(1)].filter((_, k) => k % 4 === 3)).toEqual([0, 0, 0, 1]);
+  });
+
+  it('a child whose local matrix is behind gets the right world matrix when only its parent moves', () => {
+    // After fused steps the child's local matrix is made on demand; a pose or an edit of the parent
+    // without a frame change multiplies the child's local matrix, which must be caught up first.
+    const turn = (deg: number, x: number) => {
+      const c = Math.cos((deg * Math.PI) / 180), s = Math.sin((deg * Math.PI) / 180);
+      return [c, s, 0, 0, -s, c, 0, 0, 0, 0, 1, 0, x, 0, 0, 1];
+    };
+    const nodes: EngineNode[] = [0, 1].map((i) => ({ name: `n${i}`, parent: i - 1, timeline: new Timeline([{ frame: 0, matrix: turn(0, i) }, { frame: 10, matrix: turn(90 + 30 * i, 2 * i) }]), mode: null }));
+    const e = new Engine(nodes, { start: 0, end: 10, fps: 24, mode: 'polar-slerp' });
+    const check = (what: string) => {
+      const want = expected(e);
+      expect(firstDifference(e.world(1), want.world.subarray(16)), `world after ${what}`).toBe(-1);
+      expect(firstDifference(e.local(1), want.local.subarray(16)), `local after ${what}`).toBe(-1);
+    };
+    for (const frame of [1.5, 2.5, 3.25]) {
+      e.setFrame(frame);
+      e.update();
+    }
+    e.setPose(0, turn(45, 3));
+    e.update();
+    check('a pose of the parent');
+    e.setFrame(4.5);
+    e.update();
+    e.setFrame(5.75);
+    e.update();
+    e.timelineOf(0).set(10, turn(10, -1));
+    e.update();
+    check('an edit of the parent');
   });
 
   it('an idle update reports nothing; an edit, pose or mode change after it is picked up by the next', () => {
