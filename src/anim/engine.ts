@@ -344,8 +344,7 @@ export class Engine {
             over = !(seg.t >= 0 && seg.t <= 1);
           }
           held[i] = -1;
-          behind[i] = 0;
-          run(localViews[i], d, seg, mode, over);
+          run(localViews[i], d, seg, mode, over); // never behind here: a recorded node inside its span took the fused step
           moved = true;
         } else if (timeline.size < 2) moved = false;
         else {
