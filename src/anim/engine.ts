@@ -25,7 +25,9 @@
 // Cost: update is a flag check per node plus one kernel and one affine
 // product per changed node (~58 ns per animated object in polar-slerp on
 // the 2-core test machine, see bench/engine.bench.ts); evaluateAll O(n);
-// evaluateWorld O(depth).
+// evaluateWorld O(depth). Memory: three 16-number matrices (local, world,
+// pose) and a 38-number playback record per node (about 6.9 MB at 10,000
+// nodes) and a few flags, besides the timelines.
 import type { Mode } from './mode';
 import { type FrameRef, Timeline } from './timeline';
 import { copyMatrix, graphOrder, multiplyAffine, sameMatrix } from './graph';
