@@ -64,10 +64,15 @@ const same = (a: Float64Array, o: number, b: Float64Array) => sameMatrix(a, o, b
 const polarSlerp = polarSlerpInto;
 const run = runKernel;
 const ease = bezierEaseAt;
-/** Numbers per node in Engine.records: the span's first and last frame and length, what polarSlerpInto reads of its two keys, the last fraction. */
-const RECORD = 3 + SLERP_FIELDS + SLERP_FIELDS_B + 1;
-/** Where a record keeps the fraction of its node's last fused step. */
-const LAST_T = RECORD - 1;
+/**
+ * A node's record in Engine.records: the span's first and last frame and
+ * length (0, 1, 2), what polarSlerpInto reads of its first key (at KEY_A) and
+ * of its second (at KEY_B), and the fraction of the last fused step (LAST_T).
+ */
+const KEY_A = 3;
+const KEY_B = KEY_A + SLERP_FIELDS;
+const LAST_T = KEY_B + SLERP_FIELDS_B;
+const RECORD = LAST_T + 1;
 /** The segment of the playback path's kernel calls (the timeline's own is module-private there). */
 const seg: Segment = { a: 0, b: 0, h: 0, t: 0 };
 
@@ -115,8 +120,8 @@ export class Engine {
    * Per node in polar-slerp with a span (recorded[i] = 1), its record at
    * records[RECORD·i..]: the span's first and last frame and length, then the
    * fields of its two keys that the polar-slerp kernel reads, so the default
-   * mode's playback reads one array in order. Copied from the timeline's packed data when the span is found;
-   * dropped (recorded[i] = 0) with the span.
+   * mode's playback reads one array in order. Copied from the timeline's
+   * packed data when the span is found; dropped (recorded[i] = 0) with it.
    */
   private readonly records: Float64Array;
   private readonly recorded: Uint8Array;
@@ -317,8 +322,8 @@ export class Engine {
         // The default mode, still inside the span: kernel and world product in one pass from the node's record
         // (held[i] is already -1; polar-slerp's overshoot kernel is itself).
         const r = RECORD * i;
-        seg.a = r + 3;
-        seg.b = r + 3 + SLERP_FIELDS;
+        seg.a = r + KEY_A;
+        seg.b = r + KEY_B;
         seg.t = (frame - records[r]) / records[r + 2];
         const curve = spanCurves[i];
         if (curve !== LINEAR_CURVE) ease(seg, curve, 0);
@@ -479,16 +484,16 @@ export class Engine {
     records[r] = this.spans[s];
     records[r + 1] = this.spans[s + 1];
     records[r + 2] = this.spans[s + 2];
-    for (let k = 0; k < SLERP_FIELDS; k++) records[r + 3 + k] = d[a + k];
-    for (let k = 0; k < SLERP_FIELDS_B; k++) records[r + 3 + SLERP_FIELDS + k] = d[a + STRIDE + k];
+    for (let k = 0; k < SLERP_FIELDS; k++) records[r + KEY_A + k] = d[a + k];
+    for (let k = 0; k < SLERP_FIELDS_B; k++) records[r + KEY_B + k] = d[a + STRIDE + k];
     this.recorded[i] = 1;
   }
 
   /** Makes node i's local matrix from its record and last fraction (what the fused step left out). */
   private catchUp(i: number): void {
     const r = RECORD * i;
-    seg.a = r + 3;
-    seg.b = r + 3 + SLERP_FIELDS;
+    seg.a = r + KEY_A;
+    seg.b = r + KEY_B;
     seg.t = this.records[r + LAST_T];
     polarSlerp(this.localBuf, 16 * i, LOCAL_ONLY, this.records, seg);
     this.behind[i] = 0;

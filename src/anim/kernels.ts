@@ -135,23 +135,22 @@ export function polarSlerpInto(out: Float64Array, o: number, po: number, d: Floa
     }
     return;
   }
-  const world = out;
-  const p0 = world[po], p1 = world[po + 1], p2 = world[po + 2];
-  const p4 = world[po + 4], p5 = world[po + 5], p6 = world[po + 6];
-  const p8 = world[po + 8], p9 = world[po + 9], p10 = world[po + 10];
-  const p12 = world[po + 12], p13 = world[po + 13], p14 = world[po + 14];
-  world[o] = p0 * m0 + p4 * m1 + p8 * m2;
-  world[o + 1] = p1 * m0 + p5 * m1 + p9 * m2;
-  world[o + 2] = p2 * m0 + p6 * m1 + p10 * m2;
-  world[o + 4] = p0 * m4 + p4 * m5 + p8 * m6;
-  world[o + 5] = p1 * m4 + p5 * m5 + p9 * m6;
-  world[o + 6] = p2 * m4 + p6 * m5 + p10 * m6;
-  world[o + 8] = p0 * m8 + p4 * m9 + p8 * m10;
-  world[o + 9] = p1 * m8 + p5 * m9 + p9 * m10;
-  world[o + 10] = p2 * m8 + p6 * m9 + p10 * m10;
-  world[o + 12] = p0 * m12 + p4 * m13 + p8 * m14 + p12;
-  world[o + 13] = p1 * m12 + p5 * m13 + p9 * m14 + p13;
-  world[o + 14] = p2 * m12 + p6 * m13 + p10 * m14 + p14;
+  const p0 = out[po], p1 = out[po + 1], p2 = out[po + 2];
+  const p4 = out[po + 4], p5 = out[po + 5], p6 = out[po + 6];
+  const p8 = out[po + 8], p9 = out[po + 9], p10 = out[po + 10];
+  const p12 = out[po + 12], p13 = out[po + 13], p14 = out[po + 14];
+  out[o] = p0 * m0 + p4 * m1 + p8 * m2;
+  out[o + 1] = p1 * m0 + p5 * m1 + p9 * m2;
+  out[o + 2] = p2 * m0 + p6 * m1 + p10 * m2;
+  out[o + 4] = p0 * m4 + p4 * m5 + p8 * m6;
+  out[o + 5] = p1 * m4 + p5 * m5 + p9 * m6;
+  out[o + 6] = p2 * m4 + p6 * m5 + p10 * m6;
+  out[o + 8] = p0 * m8 + p4 * m9 + p8 * m10;
+  out[o + 9] = p1 * m8 + p5 * m9 + p9 * m10;
+  out[o + 10] = p2 * m8 + p6 * m9 + p10 * m10;
+  out[o + 12] = p0 * m12 + p4 * m13 + p8 * m14 + p12;
+  out[o + 13] = p1 * m12 + p5 * m13 + p9 * m14 + p13;
+  out[o + 14] = p2 * m12 + p6 * m13 + p10 * m14 + p14;
 }
 
 /** Translation and stretch on time-aware Catmull-Rom (Hermite) splines, rotation on squad. */
